@@ -7,3 +7,9 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE cogddn_sim cogddn_core cogddn_warnings benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE COGDDN_SHARED_DATA_DIR="${COGDDN_SHARED_DATA_DIR}")
 endforeach()
+# The HTTP benchmark drives the web server.
+target_link_libraries(http_bench PRIVATE cogddn_web)
+# The load benchmark drives the server with the reliability tests' flaky model (docs/reliability.md).
+find_package(GTest REQUIRED)
+target_link_libraries(load_bench PRIVATE cogddn_web GTest::gtest)
+target_include_directories(load_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,11 @@ namespace cogddn::cli {
 
 struct AgentFlags {
   std::string agent = "cogddn";
-  std::string reasoner = "builtin";
+  std::string reasoner;  // "" = not given: the --reasoner-config file's, else builtin
+  std::string base_url, model, api_key_env;  // "" = not given
+  std::string reasoner_config;               // a JSON file of model backend settings
+  std::string model_cache;                   // a directory, "off", or "" (the command's default)
+  std::string model_fallback;                // builtin | fail, "" = not given
   std::string perception = "noisy";
   std::string memory = "short";
   std::string kb_use = "exploit";

@@ -9,6 +9,8 @@
 
 #include "cli/commands.h"
 #include "sim/house/house_ref.h"
+#include "sim/nav/astar.h"
+#include "sim/nav/occupancy.h"
 #include "sim/render/contact_sheet.h"
 #include "sim/render/frame_images.h"
 #include "sim/render/mesh_library.h"
@@ -31,6 +33,8 @@ struct RenderOptions {
   std::string asset_db;
   size_t contact_sheet = 0;
   bool no_models = false;
+  std::vector<std::string> highlight;
+  bool path_to_goal = false;
 };
 
 sim::AssetResolver resolver_for(const std::string& asset_db) {
@@ -84,6 +88,35 @@ void write(const core::Image& image, const std::string& path) {
   std::printf("wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
 }
 
+// The agent, the objects of the highlighted categories, and on request the shortest path
+// from the agent to within 1.5 m of the nearest of them (the path SPL measures against).
+sim::TopdownOverlay topdown_overlay(const sim::House& house, const core::Pose& pose,
+                                    const RenderOptions& o) {
+  sim::TopdownOverlay overlay;
+  overlay.agent = pose;
+  std::vector<core::Vec2> goals;
+  for (const std::string& category : o.highlight) {
+    if (!core::CategoryTable::builtin().find(category))
+      throw CommandError{"--highlight: \"" + category + "\" is not one of the 109 categories"};
+    for (size_t i = 0; i < house.objects.size(); ++i)
+      if (house.objects[i].category == category) {
+        overlay.goal_objects.push_back(i);
+        goals.push_back(house.objects[i].position.xz());
+      }
+  }
+  if (o.path_to_goal) {
+    if (goals.empty())
+      throw CommandError{"--path-to-goal: no object of the --highlight categories in the house"};
+    const sim::Occupancy occ = sim::Occupancy::build(house);
+    const sim::ShortestPath path = sim::shortest_path_to_any(occ, pose.position, goals, 1.5);
+    if (!path.found())
+      throw CommandError{"--path-to-goal: no path from " + core::to_string(pose) + " to a goal"};
+    overlay.trajectory = path.points;
+    std::printf("shortest path to a goal: %.2f m\n", path.length_m);
+  }
+  return overlay;
+}
+
 void run(const RenderOptions& o) {
   auto house = sim::load_house_ref(o.ref, resolver_for(o.asset_db));
   if (!house) throw CommandError{house.error().message()};
@@ -92,11 +125,11 @@ void run(const RenderOptions& o) {
   if (o.kind == "topdown") {
     if (o.contact_sheet > 0)
       throw CommandError{"--contact-sheet draws camera views; --kind topdown is one map"};
-    sim::TopdownOverlay overlay;
-    overlay.agent = pose;
-    write(sim::render_topdown(*house, overlay), o.output);
+    write(sim::render_topdown(*house, topdown_overlay(*house, pose, o)), o.output);
     return;
   }
+  if (!o.highlight.empty() || o.path_to_goal)
+    throw CommandError{"--highlight and --path-to-goal belong to --kind topdown"};
   const sim::FrameKind kind = o.kind == "depth" ? sim::FrameKind::Depth
                               : o.kind == "ids" ? sim::FrameKind::Ids
                                                 : sim::FrameKind::Rgb;
@@ -152,6 +185,11 @@ void add_house_render_commands(CLI::App& house) {
                   "Render a grid of N views from reachable poses instead")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--no-models", o->no_models, "Draw every object with its procedural primitive");
+  cmd->add_option("--highlight", o->highlight,
+                  "Topdown: highlight the objects of this category (repeatable)");
+  cmd->add_flag(
+      "--path-to-goal", o->path_to_goal,
+      "Topdown: draw the shortest path from the pose to within 1.5 m of a highlighted object");
   cmd->callback([o] { run(*o); });
 }
 

@@ -7,6 +7,7 @@
 #include "core/kb/retrieval.h"
 #include "core/kb/store.h"
 #include "core/loop/episode_runner.h"
+#include "core/reason/openai/usage.h"
 #include "core/session/run_writer.h"
 #include "sim/env/run_factory.h"
 #include "sim/render/topdown.h"
@@ -74,6 +75,9 @@ void print_step(const core::StepRecord& r) {
   }
   if (r.hindrance)
     std::printf("  HINDRANCE %s: %s\n", core::hindrance_name(r.hindrance->kind), r.hindrance->detail.c_str());
+  for (const core::Exchange& e : r.thought.exchanges)
+    if (!e.error.empty())
+      std::printf("  !  %s %s%s: %s\n", e.role.c_str(), e.model.c_str(), e.fallback ? " (fallback)" : "", e.error.c_str());
   if (!r.thought.description.empty()) std::printf("  D  %s\n", r.thought.description.c_str());
   if (!r.thought.reasoning.empty()) std::printf("  R  %s\n", r.thought.reasoning.c_str());
   std::printf("  S  %s", actions_text(r.thought.decision).c_str());
@@ -181,13 +185,15 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
                                 {"nearest_goal_m", out.score.nearest_goal_m},
                                 {"failure", core::failure_reason_name(out.failure)},
                                 {"kb_written", out.experiences.size()},
-                                {"wall_ms", out.wall_ms}}}};
+                                {"wall_ms", out.wall_ms},
+                                {"usage", core::usage_to_json(core::sum_usage(out))}}}};
   (*writer)->finish(outcome);
   std::printf("\n%s after %d steps: NSR %d, SSR %d, SPL %.3f (path %.2f m, shortest %.2f m)%s%s\n",
               out.score.navigation_success ? "SUCCESS" : "FAILED", out.steps, int(out.score.navigation_success),
               int(out.score.selection_success), out.score.spl, out.end.path_length_m, out.end.shortest_length_m,
               out.failure == core::FailureReason::None ? "" : ", ",
               core::failure_reason_name(out.failure));
+  if (const core::UsageTotals u = core::sum_usage(out); !u.empty()) std::printf("%s\n", core::usage_text(u).c_str());
   std::printf("run directory: %s (trace.jsonl, frames/, topdown.png)\n", dir.c_str());
 }
 

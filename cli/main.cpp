@@ -10,7 +10,11 @@ int main(int argc, char** argv) {
   cogddn::cli::add_house_commands(app);
   cogddn::cli::add_match_commands(app);
   cogddn::cli::add_kb_commands(app);
+  cogddn::cli::add_kb_build_command(*app.get_subcommand("kb"));
   cogddn::cli::add_run_commands(app);
+  cogddn::cli::add_serve_commands(app);
+  cogddn::cli::add_eval_commands(app);
+  cogddn::cli::add_report_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

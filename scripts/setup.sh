@@ -31,6 +31,12 @@ fi
 
 # Browser tests drive Debian's chromium through playwright-core (never a downloaded browser).
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-if [ -f "$here/tests/web/package.json" ] && [ ! -d "$here/tests/web/node_modules/playwright-core" ]; then
-  (cd "$here/tests/web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --no-audit --no-fund --silent)
+# npm ci installs exactly what package-lock.json names; node_modules is never committed.
+if [ -f "$here/tests/web/package.json" ] && [ ! -f "$here/tests/web/node_modules/playwright-core/package.json" ]; then
+  echo "setup: installing playwright-core in tests/web"
+  if [ -f "$here/tests/web/package-lock.json" ]; then
+    (cd "$here/tests/web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  else
+    (cd "$here/tests/web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --no-audit --no-fund --loglevel=error)
+  fi
 fi

@@ -22,3 +22,44 @@ if(TARGET cogddn_sim_glfw)
   target_link_libraries(sim_tests PRIVATE cogddn_sim_glfw)
   target_compile_definitions(sim_tests PRIVATE COGDDN_HAVE_GLFW=1)
 endif()
+
+# The studio: its view model without a window, and under Xvfb (xvfb-run, a bigger screen
+# than its 640x480 default) the headless screenshot of the real executable.
+if(TARGET cogddn_studio_lib)
+  cogddn_test_binary(studio_tests ${CMAKE_CURRENT_SOURCE_DIR}/studio/*_test.cpp)
+  target_link_libraries(studio_tests PRIVATE cogddn_studio_lib)
+  add_executable(studio_screenshot_check ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.cpp)
+  target_link_libraries(studio_screenshot_check PRIVATE cogddn_studio_lib cogddn_warnings GTest::gtest_main)
+  target_include_directories(studio_screenshot_check PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(studio_screenshot_check PRIVATE ${COGDDN_TEST_DEFINES}
+                             COGDDN_STUDIO_EXE="$<TARGET_FILE:cogddn-studio>")
+  add_dependencies(studio_screenshot_check cogddn-studio)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME studio.headless_screenshot
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:studio_screenshot_check>)
+  else()
+    add_test(NAME studio.headless_screenshot COMMAND studio_screenshot_check)
+  endif()
+  set_tests_properties(studio.headless_screenshot PROPERTIES TIMEOUT 900)
+endif()
+
+# The HTTP API through a real client against a server started in the test, and the browser
+# studio through Debian's chromium driven by playwright-core (tests/web/package.json, which
+# scripts/setup.sh installs).
+cogddn_test_binary(web_tests ${CMAKE_CURRENT_SOURCE_DIR}/web/*_test.cpp)
+target_link_libraries(web_tests PRIVATE cogddn_web)
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME web.browser_studio
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_studio.mjs
+                   --cogddn $<TARGET_FILE:cogddn> --artifacts ${CMAKE_BINARY_DIR}/test-artifacts/browser)
+  set_tests_properties(web.browser_studio PROPERTIES TIMEOUT 600)
+endif()
+
+# Crash safety, load and security (tests/reliability): the real cogddn killed mid-work, many
+# runs over HTTP against a flaky model server (docs/reliability.md).
+cogddn_test_binary(reliability_tests ${CMAKE_CURRENT_SOURCE_DIR}/reliability/*_test.cpp)
+target_link_libraries(reliability_tests PRIVATE cogddn_web)
+target_compile_definitions(reliability_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>")
+add_dependencies(reliability_tests cogddn)

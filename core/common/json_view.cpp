@@ -88,6 +88,9 @@ Result<Json> parse_json_text(std::string_view text, const std::string& source) {
   } catch (const Json::parse_error& e) {
     return Error{source, std::string("invalid JSON at byte ") + std::to_string(e.byte) +
                              ": " + e.what()};
+  } catch (const Json::exception& e) {
+    // A number beyond double's range ("1E624") is out_of_range, not a parse_error.
+    return Error{source, std::string("invalid JSON: ") + e.what()};
   }
 }
 

@@ -63,7 +63,7 @@ std::string decision_json(const std::vector<Action>& decision) {
 Json parse_column(const std::string& text, const char* column) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error&) {
+  } catch (const Json::exception&) {  // parse_error, or out_of_range for a number like 1E624
     throw JsonError(column, "stored value is not valid JSON");
   }
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/common/rng.h"
+#include "core/loop/situation_builder.h"
 #include "core/perception/camera_frame.h"
 
 namespace cogddn::core {
@@ -74,8 +75,9 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
     const Detection& d = dets[pick->detection];
     target_ = Remembered{d.instance_id, pick->category,
                          level_to_world(d.box3d.center, obs.pose, spec_.camera_height_m), d.box, obs.step};
-    return TargetEstimate{pick->category, d.bearing_deg, d.distance_m,
-                          d.box3d.center.y + spec_.camera_height_m, true, d.box, 0};
+    TargetEstimate t = target_from_detection(d, spec_.camera_height_m);
+    t.category = pick->category;
+    return t;
   }
   if (!target_ || obs.step - target_->last_seen_step > spec_.target_memory_steps) {
     target_.reset();
@@ -84,22 +86,6 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
   const Vec3 level = world_to_level(target_->world, obs.pose, spec_.camera_height_m);
   return TargetEstimate{target_->category, bearing_deg_of(level), horizontal_distance_m(level),
                         target_->world.y, false, std::nullopt, obs.step - target_->last_seen_step};
-}
-
-Situation CogDdnAgent::situation_of(const std::string& process, const FreeSpaceProfile& fs,
-                                    const Pose& pose, const std::optional<TargetEstimate>& target) const {
-  Situation s;
-  s.process = process;
-  if (target) {
-    s.target_categories = {target->category};
-    s.target_bearing_deg = target->bearing_deg;
-    s.target_distance_m = target->distance_m;
-  }
-  for (size_t i = 0; i < s.free_ahead_m.size() && i < fs.free_m.size(); ++i)
-    s.free_ahead_m[i] = std::min(fs.free_m[i], kFreeAheadCapM);
-  s.obstacle_flag = obstacle_flag_;
-  s.horizon_deg = pose.horizon_deg;
-  return s;
 }
 
 StepRecord CogDdnAgent::decide(const Observation& obs) {
@@ -140,6 +126,14 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     rec.match_explanation = "oracle matcher: the episode's goal categories";
   } else {
     MatchOutput m = reasoner_->match({demand_, view});
+    if (m.failed) {  // the matcher's model failed and no fallback is configured: no action
+      rec.match_explanation = m.explanation;
+      rec.thought.failed = true;
+      rec.thought.description = m.explanation;
+      rec.thought.exchanges = std::move(m.exchanges);
+      rec.timings.match_ms = ms_since(t0);
+      return rec;
+    }
     matched = std::move(m.matched);
     candidates = std::move(m.candidates);
     rec.attributes = std::move(m.attributes);
@@ -216,7 +210,7 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
       thought.decision = {*action};
     } else {
       plan_.clear();
-      const Situation s = situation_of("exploit", fs, obs.pose, target);
+      const Situation s = make_situation("exploit", fs, obs.pose, target, obstacle_flag_);
       const std::vector<KbMatch> examples = kb_use_allows(spec_.kb_use, KbProcess::Exploit)
                                                 ? kb_->nearest(s, spec_.kb_neighbours)
                                                 : std::vector<KbMatch>{};
@@ -242,7 +236,7 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
       thought.reasoning = last_ ? last_->thought.reasoning : "";
       thought.decision = {*action};
     } else {
-      const Situation s = situation_of("explore", fs, obs.pose, std::nullopt);
+      const Situation s = make_situation("explore", fs, obs.pose, std::nullopt, obstacle_flag_);
       const std::vector<KbMatch> examples = kb_use_allows(spec_.kb_use, KbProcess::Explore)
                                                 ? kb_->nearest(s, spec_.kb_neighbours)
                                                 : std::vector<KbMatch>{};
@@ -268,7 +262,7 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
   // Keep the state for reflection, unless this step is itself following a correction.
   if (rec.process != StepProcess::ReflectQueued && rec.process != StepProcess::Reflect) {
     Snapshot snap{obs, dets, fs, thought, process_kind, matched, target,
-                  situation_of(process_kind, fs, obs.pose, target), obs.step};
+                  make_situation(process_kind, fs, obs.pose, target, obstacle_flag_), obs.step};
     last_ = std::move(snap);
   }
   return rec;
@@ -279,6 +273,8 @@ void CogDdnAgent::remember_outcome(Action action, bool success, const Pose& pose
   memory_.record(action, success);
   if (map_ && obstacle_flag_) map_->mark_blocked_ahead(pose_after, 0.35);
   if (obstacle_flag_ && plan_is_exploit_) plan_.clear();
+  // A correction that ran into something is void: the next decision (or reflection) starts over.
+  if (obstacle_flag_) correction_.clear();
 }
 
 void CogDdnAgent::observe_result(const StepRecord& record, const ActResult& result) {

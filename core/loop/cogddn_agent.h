@@ -87,8 +87,6 @@ class CogDdnAgent : public Agent {
 
   std::optional<TargetEstimate> track_target(const Observation& obs, const std::vector<Detection>& dets,
                                              const std::vector<Match>& matched);
-  Situation situation_of(const std::string& process, const FreeSpaceProfile& fs, const Pose& pose,
-                         const std::optional<TargetEstimate>& target) const;
   void remember_outcome(Action action, bool success, const Pose& pose_after);
 
   CogDdnSpec spec_;

@@ -85,6 +85,7 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
     if (!rec.action) {
       rec.action_success = false;
       rec.action_message = "the agent produced no action";
+      if (on_step) on_step(rec);  // traces keep the step that says why (e.g. a model that failed)
       out.records.push_back(std::move(rec));
       break;
     }

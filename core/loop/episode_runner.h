@@ -30,7 +30,8 @@ struct EpisodeOutcome {
   std::vector<KbEntry> experiences;  // written by the agent, for the merge
 };
 
-// Called after every step with the record (its action executed); return false to stop.
+// Called after every step with the record (its action executed), and once with the last
+// record when the agent could decide no action (a failed model call); return false to stop.
 using StepCallback = std::function<bool(const StepRecord&)>;
 
 // The metrics' view of the current state: goal objects with their pixels in `frame`.

@@ -153,7 +153,7 @@ std::vector<Vec2> ExplorationMap::plan(Vec2 from, Vec2 to) const {
   using Node = std::pair<double, size_t>;
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
   const size_t start = size_t(sj) * n_ + si, goal = size_t(gj) * n_ + gi;
-  auto h = [&](int i, int j) { return std::hypot(i - gi, j - gj); };
+  auto h = [gi = gi, gj = gj](int i, int j) { return std::hypot(i - gi, j - gj); };
   g[start] = 0;
   open.push({h(si, sj), start});
   while (!open.empty()) {

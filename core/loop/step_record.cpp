@@ -55,6 +55,7 @@ Json exchange_to_json(const Exchange& e) {
             {"latency_ms", e.latency_ms}, {"prompt_tokens", e.prompt_tokens},
             {"completion_tokens", e.completion_tokens}, {"fallback", e.fallback}};
   if (!e.error.empty()) j["error"] = e.error;
+  if (e.cached) j["cached"] = true;
   return j;
 }
 
@@ -69,6 +70,7 @@ Exchange exchange_from_json(const JsonView& j) {
   e.completion_tokens = int(j["completion_tokens"].integer());
   e.fallback = j["fallback"].boolean();
   if (auto err = j.get("error")) e.error = err->str();
+  if (auto c = j.get("cached")) e.cached = c->boolean();
   return e;
 }
 

@@ -21,6 +21,7 @@ struct Exchange {
   double latency_ms = 0;
   int prompt_tokens = 0, completion_tokens = 0;
   bool fallback = false;  // the model failed and the builtin reasoner answered instead
+  bool cached = false;    // the reply came from the response cache: nothing was paid for it
   std::string error;      // what went wrong, when fallback or failure
 };
 

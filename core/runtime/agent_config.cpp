@@ -4,7 +4,7 @@ namespace cogddn::core {
 
 Json agent_config_to_json(const AgentConfig& c) {
   const PerceptionSpec& p = c.perception;
-  return {{"agent", c.agent},
+  Json j = {{"agent", c.agent},
           {"reasoner", c.reasoner},
           {"perception", std::string(perception_mode_name(p.mode))},
           {"perception_rates",
@@ -19,6 +19,8 @@ Json agent_config_to_json(const AgentConfig& c) {
           {"exploit_single_action", c.exploit_single_action},
           {"matcher", c.oracle_matcher ? "oracle" : "learned"},
           {"train_instructions", c.train_instructions.empty() ? "assets/demands.json:seen" : c.train_instructions}};
+  if (any_model_role(c.model_backend, c.reasoner)) j["model_backend"] = model_backend_to_json(c.model_backend);
+  return j;
 }
 
 Result<AgentConfig> agent_config_from_json(const JsonView& j) {
@@ -30,7 +32,16 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
       if (c.agent != "cogddn" && c.agent != "random" && c.agent != "oracle")
         v->fail("unknown agent \"" + c.agent + "\" (cogddn, random or oracle)");
     }
-    if (auto v = j.get("reasoner")) c.reasoner = v->str();
+    if (auto v = j.get("reasoner")) {
+      c.reasoner = v->str();
+      if (c.reasoner != "builtin" && c.reasoner != "openai")
+        v->fail("unknown reasoner \"" + c.reasoner + "\" (builtin or openai)");
+    }
+    if (auto v = j.get("model_backend")) {
+      auto b = model_backend_from_json(*v);
+      if (!b) return b.error();
+      c.model_backend = std::move(b).value();
+    }
     if (auto v = j.get("perception")) {
       auto mode = parse_perception_mode(v->str());
       if (!mode) v->fail(mode.error().what);

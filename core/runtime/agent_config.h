@@ -9,12 +9,14 @@
 #include "core/kb/kb_use.h"
 #include "core/loop/cogddn_agent.h"
 #include "core/perception/perception_spec.h"
+#include "core/reason/openai/model_settings.h"
 
 namespace cogddn::core {
 
 struct AgentConfig {
   std::string agent = "cogddn";    // cogddn | random | oracle
-  std::string reasoner = "builtin";
+  std::string reasoner = "builtin";  // builtin | openai: the default for every role
+  ModelBackendSettings model_backend;  // endpoint, model, per-role map (model_settings.h)
   PerceptionSpec perception;       // noisy by default, DESIGN.md's rates
   MemoryMode memory = MemoryMode::Short;
   KbUse kb_use = KbUse::Exploit;

@@ -5,6 +5,7 @@
 
 #include "core/loop/baseline_agents.h"
 #include "core/reason/builtin/builtin_reasoner.h"
+#include "core/reason/openai/reasoner_factory.h"
 
 namespace cogddn::core {
 
@@ -30,8 +31,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
     return std::unique_ptr<Agent>(std::make_unique<OracleAgent>(ctx.oracle, ctx.goal_categories));
   }
   if (config.agent != "cogddn") return Error{"agent", "unknown agent \"" + config.agent + "\" (cogddn, random, oracle)"};
-  if (config.reasoner != "builtin")
-    return Error{"reasoner", "unknown reasoner \"" + config.reasoner + "\" (builtin)"};
+  if (auto ok = validate(config.model_backend, config.reasoner); !ok) return ok.error();
   if (auto ok = validate(config.perception); !ok) return ok.error();
   auto matcher = shared_matcher(config.train_instructions);
   if (!matcher) return matcher.error();
@@ -45,8 +45,9 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.frame_path_prefix = ctx.frame_path_prefix;
   spec.episode_id = ctx.episode_id;
   spec.camera_height_m = ctx.camera_height_m;
-  auto reasoner = std::make_shared<BuiltinReasoner>(*matcher);
-  return std::unique_ptr<Agent>(std::make_unique<CogDdnAgent>(std::move(spec), std::move(reasoner), ctx.kb));
+  auto reasoner = make_reasoner(config.reasoner, config.model_backend, std::make_shared<BuiltinReasoner>(*matcher));
+  if (!reasoner) return reasoner.error();
+  return std::unique_ptr<Agent>(std::make_unique<CogDdnAgent>(std::move(spec), *reasoner, ctx.kb));
 }
 
 GoalLookup goals_for_demand(const std::string& demand, const DemandMatcher& matcher) {

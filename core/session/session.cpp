@@ -176,7 +176,8 @@ bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> bo
   } else {
     rec = agent_->decide(obs);
     if (!rec.action) {
-      error = "the agent could not decide: " + rec.thought.reasoning;
+      error = "the agent could not decide: " +
+              (rec.thought.reasoning.empty() ? rec.thought.description : rec.thought.reasoning);
       std::lock_guard<std::mutex> lock(mu_);
       records_[size_t(n)] = std::move(rec);
       state_ = RunState::Finished;

@@ -77,7 +77,12 @@ struct SceneGeometry {
   std::vector<Texture> textures;
   RoomGraph rooms;
   std::vector<core::InstanceLabel> labels;  // every instance id the scene can show, by id
-  size_t triangle_count() const { return indices.size() / 3; }
+  // Triangles of the full-detail chunks (what drawing everything costs).
+  size_t triangle_count() const {
+    size_t n = 0;
+    for (const SceneChunk& c : chunks) n += c.triangles;
+    return n;
+  }
 };
 
 }  // namespace cogddn::sim

@@ -15,7 +15,7 @@ namespace {
 const cv::Scalar kBackground(245, 245, 242);
 const cv::Scalar kWall(45, 45, 50);
 const cv::Scalar kWindow(120, 180, 235);
-const cv::Scalar kDoor(150, 100, 60);
+const cv::Scalar kDoor(205, 160, 110);
 const cv::Scalar kObjectFill(150, 150, 150);
 const cv::Scalar kSmallObjectFill(110, 110, 115);
 const cv::Scalar kObjectEdge(80, 80, 80);
@@ -154,7 +154,7 @@ core::Image render_topdown(const House& house, const TopdownOverlay& overlay,
     double u = 0;
     for (auto [u0, u1] : hole_spans(house, wall, house.doors)) {
       if (u0 > u) line(m, proj, a + dir * u, a + dir * u0, kWall, wall_px);
-      line(m, proj, a + dir * u0, a + dir * u1, kDoor, 1);
+      line(m, proj, a + dir * u0, a + dir * u1, kDoor, std::max(1, wall_px / 2));
       u = std::max(u, u1);
     }
     if (u < len) line(m, proj, a + dir * u, a + dir * len, kWall, wall_px);

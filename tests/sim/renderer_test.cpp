@@ -399,6 +399,28 @@ TEST(Renderer, FromInsideEachRoomSeesItsOwnFaceOfEveryWall) {
   }
 }
 
+TEST(Renderer, DistantObjectsDrawTheirSimplifiedMeshes) {
+  House h = test::one_room(4, 24);
+  const core::Category& sofa = *core::CategoryTable::builtin().find("Sofa");
+  h.objects.push_back(make_object("Sofa|far", "Sofa", {2, sofa.typical_size_m.y / 2, 20},
+                                  sofa.typical_size_m, 180));
+  CameraSpec full_detail;
+  full_detail.lod_below_px = 0;
+  const MeshLookup library = [](const std::string& c, const std::string& id) -> const Mesh& {
+    return meshes().mesh_for(c, id);
+  };
+  auto lod = make_renderer(h, library);
+  auto full = make_renderer(h, library, osmesa(), full_detail);
+  const core::Pose pose = pose_at(2, 1, 0, 0);
+  const core::Frame a = render(*lod, pose), b = render(*full, pose);
+  EXPECT_LT(lod->last_stats().triangles, full->last_stats().triangles);
+  const auto pixels = [](const core::Frame& f) {
+    return std::count(f.ids.begin(), f.ids.end(), object_instance_id(0));
+  };
+  EXPECT_GT(pixels(a), 20);
+  EXPECT_NEAR(double(pixels(a)), double(pixels(b)), 0.2 * double(pixels(b)));
+}
+
 // [categories and openings] -----------------------------------------------------------------
 
 TEST(Renderer, EveryCategoryRendersFromAPoseFacingIt) {

@@ -22,6 +22,7 @@ struct BuiltinReasonerSpec {
   ReflectParams reflect;
   // The fast path: a retrieved experience this close (situation distance) decides.
   double kb_decide_distance = 0.35;
+  int kb_decide_votes = 3;  // of the close experiences, this many must agree (or all of them)
   int candidates_shown = 5;  // T listed in traces
 };
 

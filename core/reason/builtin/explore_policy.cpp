@@ -126,8 +126,9 @@ Thought explore_plan(const ExploreContext& ctx, const ExploreParams& p) {
 
   // 4. Look around when newly arrived somewhere (or at the start), unless blocked.
   const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
-  const bool arrived = moves_since_scan(ctx.memory) >= 6 || ctx.memory.items().empty();
-  if (!ctx.obstacle_flag && (arrived || (std::abs(turned) > 0 && std::abs(turned) < 270 &&
+  const int scan_deg = p.scan_rotations * p.rotate_step_deg;
+  const bool arrived = moves_since_scan(ctx.memory) >= p.scan_after_moves || ctx.memory.items().empty();
+  if (!ctx.obstacle_flag && (arrived || (std::abs(turned) > 0 && std::abs(turned) < scan_deg &&
                                          moves_since_scan(ctx.memory) == 0))) {
     const Action dir = turned < 0 ? Action::RotateLeft : Action::RotateRight;
     append(plan, dir, 3);

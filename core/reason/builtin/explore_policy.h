@@ -22,6 +22,7 @@ struct ExploreParams {
   int explore_horizon_deg = 30;  // look slightly down: floor and table tops both in view
   int max_moves = 8;             // MoveAheads in one plan
   int scan_rotations = 9;        // 9 x 30 deg with a 90 deg view covers every direction
+  int scan_after_moves = 6;      // look around again after this many moves since the last scan
   double min_open_m = 0.8;       // a direction needs this much free floor to go there
   double move_step_m = 0.25;
   double body_radius_m = 0.2;

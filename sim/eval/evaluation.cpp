@@ -1,0 +1,622 @@
+// Evaluation: [1] checks in start(), [2] the background run (prepare, sample, rounds of
+// episodes, merges), [3] progress and summaries.
+#include "sim/eval/evaluation.h"
+
+#include <stdlib.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "core/catalog/category_table.h"
+#include "core/kb/store.h"
+#include "core/match/instruction_set.h"
+#include "core/runtime/agent_factory.h"
+#include "sim/env/run_factory.h"
+#include "sim/eval/episode_pool.h"
+#include "sim/eval/episode_sampler.h"
+#include "sim/eval/eval_kb.h"
+#include "sim/eval/plots.h"
+#include "sim/eval/provenance.h"
+#include "sim/eval/scene_split.h"
+#include "sim/eval/summary.h"
+
+namespace cogddn::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Configuration keys that may change between a run and its resume.
+const std::set<std::string> kResumeFree = {"jobs", "resume", "out_dir", "episodes_out", "label"};
+
+std::optional<std::string> first_difference(const core::Json& a, const core::Json& b) {
+  for (const auto& [key, value] : a.items()) {
+    if (kResumeFree.count(key)) continue;
+    if (!b.contains(key) || b[key] != value) return key;
+  }
+  for (const auto& [key, value] : b.items())
+    if (!kResumeFree.count(key) && !a.contains(key)) return key;
+  return std::nullopt;
+}
+
+bool file_has_content(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) && fs::file_size(path, ec) > 0;
+}
+
+// The splits and instruction sets the cells need.
+struct Splits {
+  std::vector<std::string> seen_houses, unseen_houses;
+  core::InstructionSet seen_instructions, unseen_instructions;
+  std::vector<std::string> warnings;
+};
+
+core::Result<Splits> load_splits(const EvalConfig& c) {
+  Splits s;
+  bool scenes[2] = {false, false}, ins[2] = {false, false};
+  for (const std::string& cell : eval_cells(c)) {
+    scenes[cell.rfind("unseen-", 0) == 0] = true;
+    ins[cell.size() >= 7 && cell.compare(cell.size() - 7, 7, "-unseen") == 0] = true;
+  }
+  if (scenes[0]) {
+    auto h = expand_scene_split(c.seen_scenes);
+    if (!h) return h.error().within("seen scenes");
+    s.seen_houses = std::move(h).value();
+  }
+  if (scenes[1]) {
+    auto h = expand_scene_split(c.unseen_scenes);
+    if (!h) return h.error().within("unseen scenes");
+    s.unseen_houses = std::move(h).value();
+  }
+  const auto& table = core::CategoryTable::builtin();
+  if (ins[0]) {
+    auto set = core::InstructionSet::load(instruction_spec(c, false), table);
+    if (!set) return set.error().within("seen instructions");
+    s.seen_instructions = std::move(set).value();
+  }
+  if (ins[1]) {
+    auto set = core::InstructionSet::load(instruction_spec(c, true), table);
+    if (!set) return set.error().within("unseen instructions");
+    s.unseen_instructions = std::move(set).value();
+  }
+  if (size_t n = shared_houses(s.seen_houses, s.unseen_houses))
+    s.warnings.push_back("the seen and unseen scene splits share " + std::to_string(n) + " houses");
+  if (!s.seen_instructions.empty() && !s.unseen_instructions.empty()) {
+    std::set<std::string> seen;
+    for (const auto& i : s.seen_instructions.items()) seen.insert(i.text);
+    size_t n = 0;
+    for (const auto& i : s.unseen_instructions.items()) n += seen.count(i.text);
+    if (n)
+      s.warnings.push_back("the seen and unseen instruction splits share " + std::to_string(n) +
+                           " instructions");
+  }
+  return s;
+}
+
+core::Result<core::EpisodeSet> sample_all(const EvalConfig& c, const Splits& splits,
+                                          WorldCache& worlds, int threads) {
+  core::EpisodeSet set;
+  const std::vector<std::string> cells = eval_cells(c);
+  const int n = c.episodes_per_cell;
+  core::Json cell_seeds = core::Json::object();
+  for (int round = 1; round <= eval_rounds(c); ++round) {
+    for (size_t p = 0; p < cells.size(); ++p) {
+      const std::string& cell = cells[p];
+      const bool unseen_scenes = cell.rfind("unseen-", 0) == 0;
+      const bool unseen_ins = cell.compare(cell.size() - 7, 7, "-unseen") == 0;
+      CellSampling spec;
+      spec.cell = cell;
+      spec.round = round;
+      spec.count = n;
+      spec.first_index = (int64_t(round - 1) * int64_t(cells.size()) + int64_t(p)) * n;
+      spec.seed = c.seed;
+      spec.houses = unseen_scenes ? &splits.unseen_houses : &splits.seen_houses;
+      spec.instructions = unseen_ins ? &splits.unseen_instructions : &splits.seen_instructions;
+      spec.max_steps = c.max_steps;
+      spec.threads = threads;
+      auto draws = sample_cell(spec, worlds);
+      if (!draws) return draws.error();
+      cell_seeds[cell][std::to_string(round)] = core::seed_to_hex(draws->cell_seed);
+      core::RejectedDraws& r = set.rejected[cell];
+      r.unsolvable += draws->rejected.unsolvable;
+      r.no_category += draws->rejected.no_category;
+      for (core::EvalEpisode& e : draws->episodes) set.episodes.push_back(std::move(e));
+    }
+  }
+  set.sampling = {{"seed", c.seed},
+                  {"seen_scenes", c.seen_scenes},
+                  {"unseen_scenes", c.unseen_scenes},
+                  {"seen_instructions", instruction_spec(c, false)},
+                  {"unseen_instructions", instruction_spec(c, true)},
+                  {"episodes_per_cell", n},
+                  {"rounds", eval_rounds(c)},
+                  {"max_steps", c.max_steps},
+                  {"cell_seeds", cell_seeds}};
+  return set;
+}
+
+// A fresh private folder for an evaluation that was given no out_dir.
+core::Result<std::string> make_temp_dir() {
+  std::string templ = (fs::temp_directory_path() / "cogddn-eval-XXXXXX").string();
+  if (!mkdtemp(templ.data())) return core::Error{templ, "cannot create a temporary folder"};
+  return templ;
+}
+
+}  // namespace
+
+core::Result<core::EpisodeSet> sample_episode_set(const EvalConfig& config, int threads) {
+  if (auto ok = validate_eval_config(config); !ok) return ok.error();
+  auto splits = load_splits(config);
+  if (!splits) return splits.error();
+  AssetResolver assets;
+  if (!config.asset_db.empty()) {
+    auto db = AssetDatabase::load(config.asset_db);
+    if (!db) return db.error();
+    assets = AssetResolver(core::CategoryTable::builtin(),
+                           std::make_shared<const AssetDatabase>(std::move(db).value()));
+  }
+  WorldCache worlds(assets);
+  return sample_all(config, *splits, worlds, threads);
+}
+
+// [1] -----------------------------------------------------------------------------------
+
+struct Evaluation::State {
+  EvalConfig config;
+  Splits splits;
+  std::optional<core::EpisodeSet> given;  // from episodes_file, or out_dir/episodes.json on resume
+  std::string out_dir;
+  bool temp_out = false;
+  std::string source_fingerprint;
+  size_t source_entries = 0;
+  std::vector<core::EpisodeResult> resumed;
+  WritesByEpisode resumed_writes;
+
+  mutable std::mutex mu;  // guards everything below
+  std::condition_variable finished_cv;
+  bool over = false;
+  std::string state = "running", phase = "preparing", error;
+  int round = 0;
+  std::map<int64_t, core::EpisodeResult> results;
+  WritesByEpisode writes;
+  std::vector<core::EvalEpisode> episodes;
+  long total = 0;
+  std::map<std::string, core::RejectedDraws> rejected;
+  core::Json kb_rounds = core::Json::array();
+  long kb_entries_after = -1;
+  std::string gl_renderer = "not started";
+  core::Json cell_seeds = core::Json::object();
+  PoolStats pool;
+  std::string started_at, finished_at;
+  Clock::time_point t_start = Clock::now(), t_running;
+  double sampling_s = 0;
+  bool running_started = false;
+  long session_done = 0;
+  double nsr_sum = 0, spl_sum = 0, ssr_sum = 0;
+  std::FILE* results_file = nullptr;
+  std::unique_ptr<KbWritesLog> writes_log;
+
+  std::atomic<bool> cancel{false};
+
+  SummaryInputs summary_inputs() const;    // mu held
+  void add_result(core::EpisodeResult r);  // mu held
+};
+
+void Evaluation::State::add_result(core::EpisodeResult r) {
+  nsr_sum += r.navigation_success;
+  ssr_sum += r.selection_success;
+  spl_sum += r.spl;
+  results[r.episode.index] = std::move(r);
+}
+
+core::Result<std::unique_ptr<Evaluation>> Evaluation::start(EvalConfig config) {
+  if (auto ok = validate_eval_config(config); !ok) return ok.error();
+  auto s = std::make_unique<State>();
+  s->started_at = utc_now();
+
+  if (!config.episodes_file.empty()) {
+    auto set = core::read_episode_set(config.episodes_file);
+    if (!set) return set.error();
+    int max_round = 1;
+    for (const core::EvalEpisode& e : set->episodes) max_round = std::max(max_round, e.round);
+    if (config.reflection_rounds > 0 && config.reflection_rounds != max_round)
+      return core::Error{"reflection_rounds", std::to_string(config.reflection_rounds) +
+                                                  " rounds asked for, but " + config.episodes_file +
+                                                  " holds " + std::to_string(max_round)};
+    if (config.shard_count > 1 && max_round > 1)
+      return core::Error{"shard_count",
+                         "the episodes file holds reflection rounds, which cannot be sharded"};
+    if (config.reflection_rounds == 0 && max_round > 1) config.reflection_rounds = max_round;
+    s->given = std::move(set).value();
+  } else {
+    auto splits = load_splits(config);
+    if (!splits) return splits.error();
+    s->splits = std::move(splits).value();
+  }
+
+  // The knowledge base the episodes start from.
+  core::KbSnapshot source;
+  if (!config.kb_path.empty()) {
+    core::KbOpenOptions options;
+    options.create_if_missing = false;
+    auto store = core::KbStore::open(config.kb_path, options);
+    if (!store) return store.error().as_error().within("kb_path");
+    auto snap = core::KbSnapshot::load(**store);
+    if (!snap) return snap.error().as_error().within("kb_path");
+    source = std::move(snap).value();
+  }
+  s->source_fingerprint = source.fingerprint();
+  s->source_entries = source.size();
+
+  // The output folder: fresh, or the one being resumed.
+  if (config.out_dir.empty()) {
+    auto dir = make_temp_dir();
+    if (!dir) return dir.error();
+    s->out_dir = *dir;
+    s->temp_out = true;
+  } else {
+    s->out_dir = config.out_dir;
+    std::error_code ec;
+    fs::create_directories(s->out_dir, ec);
+    if (ec) return core::Error{s->out_dir, "cannot create the output folder: " + ec.message()};
+  }
+  const std::string results_path = s->out_dir + "/results.jsonl";
+  const std::string eval_path = s->out_dir + "/eval.json";
+  const core::Json config_json = eval_config_to_json(config);
+  if (config.resume) {
+    if (!fs::exists(eval_path))
+      return core::Error{eval_path, "nothing to resume: the folder holds no evaluation"};
+    auto previous = core::read_json_file(eval_path);
+    if (!previous) return previous.error();
+    if (!previous->contains("config")) return core::Error{eval_path, "missing \"config\""};
+    if (auto key = first_difference((*previous)["config"], config_json))
+      return core::Error{"resume", "\"" + *key + "\" differs from the run being resumed (" +
+                                       eval_path + "): resume with the same settings"};
+    if (previous->value("kb_fingerprint", std::string()) != s->source_fingerprint)
+      return core::Error{"resume",
+                         "the knowledge base " + config.kb_path + " changed since the run began"};
+    if (fs::exists(results_path)) {
+      auto done = core::read_results_jsonl(results_path);
+      if (!done) return done.error();
+      auto merged = core::merge_results(std::move(done).value());
+      if (!merged) return merged.error().within(results_path);
+      s->resumed = std::move(merged).value();
+      // A kill inside a write leaves a torn last line; appending after it would glue the
+      // next result onto it and make the file unreadable at the next resume.
+      if (auto w = write_results_jsonl(results_path, s->resumed); !w) return w.error();
+    }
+    auto writes = read_kb_writes(s->out_dir + "/kb_writes.jsonl");
+    if (!writes) return writes.error();
+    s->resumed_writes = std::move(writes).value();
+    if (!s->given && fs::exists(s->out_dir + "/episodes.json")) {
+      auto set = core::read_episode_set(s->out_dir + "/episodes.json");
+      if (!set) return set.error();
+      s->given = std::move(set).value();
+    }
+  } else {
+    if (file_has_content(results_path))
+      return core::Error{
+          results_path,
+          "already holds results: pass --resume to continue them, or choose another --out"};
+    for (const char* stale : {"/kb_writes.jsonl", "/results.jsonl"}) fs::remove(s->out_dir + stale);
+    const core::Json eval = {{"config", config_json},
+                             {"kb_fingerprint", s->source_fingerprint},
+                             {"started_at", s->started_at}};
+    if (auto w = write_text_atomically(eval_path, eval.dump(2) + "\n"); !w) return w.error();
+  }
+  s->config = std::move(config);
+  std::unique_ptr<Evaluation> e(new Evaluation(std::move(s)));
+  e->worker_ = std::thread([raw = e.get()] { raw->run(); });
+  return e;
+}
+
+Evaluation::Evaluation(std::unique_ptr<State> state) : s_(std::move(state)) {}
+
+Evaluation::~Evaluation() {
+  cancel();
+  if (worker_.joinable()) worker_.join();
+  if (s_->results_file) std::fclose(s_->results_file);
+  s_->writes_log.reset();
+  if (s_->temp_out) {
+    std::error_code ec;
+    fs::remove_all(s_->out_dir, ec);
+  }
+}
+
+// [2] -----------------------------------------------------------------------------------
+
+void Evaluation::run() {
+  State& s = *s_;
+  const EvalConfig& c = s.config;
+  auto set_phase = [&](const char* phase, int round = 0) {
+    std::lock_guard lock(s.mu);
+    s.phase = phase;
+    if (round) s.round = round;
+  };
+  auto finish = [&](const std::string& state, const std::string& error) {
+    std::vector<core::EpisodeResult> results;
+    {
+      std::lock_guard lock(s.mu);
+      s.state = state;
+      s.error = error;
+      s.phase = "";
+      s.finished_at = utc_now();
+      if (s.results_file) std::fclose(s.results_file), s.results_file = nullptr;
+      for (const auto& [_, r] : s.results) results.push_back(r);
+    }
+    // Only the worker writes these files, so they need no lock once results are copied.
+    if (!s.temp_out || state == "finished") {
+      if (!results.empty()) write_results_jsonl(s.out_dir + "/results.jsonl", results);
+      SummaryInputs in;
+      {
+        std::lock_guard lock(s.mu);
+        in = s.summary_inputs();
+      }
+      write_summary_files(s.out_dir, in);
+      const core::EvalMetrics m = core::aggregate(in.results);
+      if (m.rounds.size() > 1 || c.reflection_rounds > 0)
+        core::write_png(plot_reflection_rounds(m.rounds, eval_label(c)),
+                        s.out_dir + "/reflection.png");
+    }
+  };
+
+  // The body is a lambda so that its early returns still reach the end below: wait() must
+  // return only once the evaluation's knowledge base is closed and no file is touched again.
+  try {
+    [&] {
+      // Preparation: the asset resolver and meshes, and the matcher trained once up front so
+      // that training errors show before any episode and training time is not in the rates.
+      RunFactorySpec fspec;
+      fspec.asset_db = c.asset_db;
+      fspec.mesh_models = !c.primitives;
+      auto factory = RunFactory::create(fspec);
+      if (!factory) return finish("failed", factory.error().message());
+      core::AgentConfig agent = c.agent;
+      agent.train_instructions = effective_train_instructions(c);
+      if (agent.agent == "cogddn")
+        if (auto m = core::shared_matcher(agent.train_instructions); !m)
+          return finish("failed", m.error().message());
+
+      // The episodes.
+      set_phase("sampling");
+      const auto t_sampling = Clock::now();
+      WorldCache worlds((*factory)->assets());
+      core::EpisodeSet set;
+      if (s.given) {
+        set = *s.given;
+      } else {
+        auto sampled = sample_all(c, s.splits, worlds, c.jobs);
+        if (!sampled) return finish("failed", sampled.error().message());
+        set = std::move(sampled).value();
+      }
+      if (auto w = core::write_episode_set(set, s.out_dir + "/episodes.json"); !w)
+        return finish("failed", w.error().message());
+      if (!c.episodes_out.empty())
+        if (auto w = core::write_episode_set(set, c.episodes_out); !w)
+          return finish("failed", w.error().message());
+      std::vector<core::EvalEpisode> mine;
+      for (const core::EvalEpisode& e : set.episodes)
+        if (e.index % c.shard_count == c.shard_index) mine.push_back(e);
+      std::map<int64_t, const core::EvalEpisode*> by_index;
+      for (const core::EvalEpisode& e : mine) by_index[e.index] = &e;
+      for (const core::EpisodeResult& r : s.resumed) {
+        auto it = by_index.find(r.episode.index);
+        if (it == by_index.end() || it->second->spec.id != r.episode.spec.id)
+          return finish("failed", "results.jsonl: episode " + r.episode.spec.id +
+                                      " is not one of this evaluation's");
+      }
+      {
+        std::lock_guard lock(s.mu);
+        s.episodes = mine;
+        s.total = long(mine.size());
+        s.rejected = set.rejected;
+        s.cell_seeds = set.sampling.value("cell_seeds", core::Json::object());
+        s.sampling_s = seconds_since(t_sampling);
+        for (const core::EpisodeResult& r : s.resumed) s.add_result(r);
+        s.writes = s.resumed_writes;
+      }
+
+      // The evaluation's own knowledge base and the append-only logs.
+      auto store = open_eval_kb(c.kb_path, s.out_dir + "/kb.sqlite");
+      if (!store) return finish("failed", store.error().message());
+      auto log = KbWritesLog::open(s.out_dir + "/kb_writes.jsonl");
+      if (!log) return finish("failed", log.error().message());
+      s.writes_log = std::move(log).value();
+      s.results_file = std::fopen((s.out_dir + "/results.jsonl").c_str(), "ab");
+      if (!s.results_file)
+        return finish("failed", s.out_dir + "/results.jsonl: cannot open for appending");
+
+      PoolSpec pool;
+      pool.jobs = c.jobs;
+      pool.agent = agent;
+      pool.meshes = (*factory)->meshes();
+      pool.camera = (*factory)->spec().camera;
+      std::string sink_error;
+      auto sink = [&](core::EpisodeResult r, std::vector<core::KbEntry> entries) {
+        const int64_t index = r.episode.index;
+        // Logged even when empty: a later line replaces an earlier one of a run cut short.
+        auto logged = s.writes_log->append(index, r.episode.round, entries);
+        const std::string line = core::episode_result_to_json(r).dump() + "\n";
+        std::lock_guard lock(s.mu);
+        if (!logged && sink_error.empty()) sink_error = logged.error().message();
+        if (std::fwrite(line.data(), 1, line.size(), s.results_file) != line.size() ||
+            std::fflush(s.results_file) != 0)
+          if (sink_error.empty()) sink_error = s.out_dir + "/results.jsonl: cannot append";
+        s.writes[index] = {r.episode.round, std::move(entries)};
+        s.add_result(std::move(r));
+        s.session_done++;
+      };
+
+      for (int round = 1; round <= eval_rounds(c); ++round) {
+        std::vector<core::EvalEpisode> pending;
+        std::vector<int64_t> indices;
+        for (const core::EvalEpisode& e : mine) {
+          if (e.round != round) continue;
+          indices.push_back(e.index);
+          std::lock_guard lock(s.mu);
+          if (!s.results.count(e.index)) pending.push_back(e);
+        }
+        auto snap = core::KbSnapshot::load(**store);
+        if (!snap) return finish("failed", snap.error().message());
+        pool.kb = std::move(snap).value();
+        {
+          std::lock_guard lock(s.mu);
+          s.kb_rounds.push_back({{"round", round},
+                                 {"fingerprint", pool.kb.fingerprint()},
+                                 {"entries", pool.kb.size()}});
+          s.phase = "running";
+          s.round = round;
+          if (!s.running_started) s.running_started = true, s.t_running = Clock::now();
+        }
+        if (!pending.empty()) {
+          auto stats = run_episode_pool(pending, pool, worlds, sink, s.cancel);
+          {
+            std::lock_guard lock(s.mu);
+            if (stats) {
+              if (!stats->gl_renderer.empty()) s.gl_renderer = stats->gl_renderer;
+              s.pool.renderers_built += stats->renderers_built;
+              s.pool.renderer_build_ms += stats->renderer_build_ms;
+              s.pool.episode_ms += stats->episode_ms;
+              s.pool.episodes_run += stats->episodes_run;
+            }
+          }
+          if (!stats) return finish("failed", stats.error().message());
+          if (!sink_error.empty()) return finish("failed", sink_error);
+          if (s.cancel) return finish("cancelled", "");
+        }
+        set_phase("merging", round);
+        WritesByEpisode writes;
+        {
+          std::lock_guard lock(s.mu);
+          writes = s.writes;
+        }
+        if (auto m = merge_logged_writes(**store, writes, indices); !m)
+          return finish("failed", m.error().message());
+      }
+      auto count = (*store)->count();
+      {
+        std::lock_guard lock(s.mu);
+        s.kb_entries_after = count ? long(*count) : -1;
+      }
+      finish("finished", "");
+    }();
+  } catch (const std::exception& e) {
+    finish("failed", std::string("internal error: ") + e.what());
+  }
+  std::lock_guard lock(s.mu);
+  s.over = true;
+  s.finished_cv.notify_all();
+}
+
+// [3] -----------------------------------------------------------------------------------
+
+SummaryInputs Evaluation::State::summary_inputs() const {
+  SummaryInputs in;
+  in.config = config;
+  for (const auto& [_, r] : results) in.results.push_back(r);
+  in.state = state;
+  in.total_episodes = total;
+  in.rejected = rejected;
+  in.error = error;
+  in.warnings = splits.warnings;
+  in.kb = {{"source", config.kb_path.empty() ? "(none: an empty base)" : config.kb_path},
+           {"source_fingerprint", source_fingerprint},
+           {"source_entries", source_entries},
+           {"kb_use", std::string(core::kb_use_name(config.agent.kb_use))},
+           {"file", temp_out ? "" : out_dir + "/kb.sqlite"},
+           {"rounds", kb_rounds}};
+  if (kb_entries_after >= 0) in.kb["entries_after"] = kb_entries_after;
+  const double running_s =
+      running_started ? std::chrono::duration<double>(Clock::now() - t_running).count() : 0;
+  in.timing = {
+      {"started_at", started_at},
+      {"finished_at", finished_at},
+      {"wall_s", std::chrono::duration<double>(Clock::now() - t_start).count()},
+      {"sampling_s", sampling_s},
+      {"running_s", running_s},
+      {"jobs", config.jobs},
+      {"episodes_run", pool.episodes_run},
+      {"episodes_per_s", running_s > 0 ? double(session_done) / running_s : 0.0},
+      {"mean_episode_ms", pool.episodes_run ? pool.episode_ms / double(pool.episodes_run) : 0.0},
+      {"renderers_built", pool.renderers_built},
+      {"renderer_build_ms", pool.renderer_build_ms}};
+  in.provenance = build_provenance();
+  in.provenance["gl_renderer"] = gl_renderer;
+  in.provenance["seeds"] = {{"seed", config.seed}, {"cells", cell_seeds}};
+  in.provenance["train_instructions"] = effective_train_instructions(config).empty()
+                                            ? "assets/demands.json:seen"
+                                            : effective_train_instructions(config);
+  return in;
+}
+
+EvalProgress Evaluation::progress() const {
+  std::lock_guard lock(s_->mu);
+  EvalProgress p;
+  p.state = s_->state;
+  p.phase = s_->phase;
+  p.error = s_->error;
+  p.round = s_->round;
+  p.rounds = eval_rounds(s_->config);
+  p.done = int(s_->results.size());
+  p.total = int(s_->total);
+  if (p.done > 0) {
+    p.nsr = s_->nsr_sum / p.done;
+    p.spl = s_->spl_sum / p.done;
+    p.ssr = s_->ssr_sum / p.done;
+  }
+  if (s_->running_started && s_->session_done > 0) {
+    const double t = std::chrono::duration<double>(Clock::now() - s_->t_running).count();
+    p.episodes_per_s = t > 0 ? double(s_->session_done) / t : 0;
+    if (p.episodes_per_s > 0) p.eta_s = double(std::max(0, p.total - p.done)) / p.episodes_per_s;
+  }
+  return p;
+}
+
+void Evaluation::cancel() {
+  s_->cancel = true;
+}
+
+void Evaluation::wait() {
+  std::unique_lock lock(s_->mu);
+  s_->finished_cv.wait(lock, [&] { return s_->over; });
+}
+
+core::Json Evaluation::summary_json() const {
+  std::lock_guard lock(s_->mu);
+  return make_summary(s_->summary_inputs());
+}
+
+core::Json Evaluation::results_json() const {
+  std::lock_guard lock(s_->mu);
+  core::Json out = core::Json::array();
+  for (const auto& [_, r] : s_->results) out.push_back(core::episode_result_to_json(r));
+  return out;
+}
+
+std::vector<core::EpisodeResult> Evaluation::results() const {
+  std::lock_guard lock(s_->mu);
+  std::vector<core::EpisodeResult> out;
+  for (const auto& [_, r] : s_->results) out.push_back(r);
+  return out;
+}
+
+const EvalConfig& Evaluation::config() const {
+  return s_->config;
+}
+
+std::vector<core::EvalEpisode> Evaluation::episodes() const {
+  std::lock_guard lock(s_->mu);
+  return s_->episodes;
+}
+
+}  // namespace cogddn::sim

@@ -1,0 +1,25 @@
+// The pictures the API serves beyond the raw frames: the detections drawn over the RGB
+// frame, and the top-down map with the trajectory up to a step.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/common/image.h"
+#include "core/env/frame.h"
+#include "core/loop/step_record.h"
+#include "sim/house/house.h"
+
+namespace cogddn::web {
+
+// The RGB frame at `scale` times its size with every detection's box, category and
+// distance; matched objects (O_m) thick and amber, the box chosen with Done in green.
+core::Image detections_overlay(const core::Frame& frame, const core::StepRecord& record,
+                               int scale = 2);
+
+// The house from above with the trajectory walked so far (poses 0..n), the agent at the
+// last pose and the goal categories' objects highlighted.
+core::Image topdown_at(const sim::House& house, const std::vector<core::Pose>& trajectory,
+                       const std::vector<std::string>& goal_categories);
+
+}  // namespace cogddn::web

@@ -4,6 +4,8 @@
 #include <httplib.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 
@@ -42,6 +44,18 @@ std::string transport_message(int status, size_t payload_limit) {
     default:
       return "the request failed (" + std::to_string(status) + ")";
   }
+}
+
+// True when the request declares a body larger than `limit` bytes (or a Content-Length
+// that is no number at all), so it can be refused from its headers alone.
+bool declares_too_large_body(const httplib::Request& req, size_t limit) {
+  if (!req.has_header("Content-Length")) return false;
+  const std::string declared = req.get_header_value("Content-Length");
+  if (declared.empty() || declared.find_first_not_of("0123456789") != std::string::npos)
+    return true;
+  errno = 0;
+  const unsigned long long n = std::strtoull(declared.c_str(), nullptr, 10);
+  return errno == ERANGE || n > limit;
 }
 
 }  // namespace
@@ -124,10 +138,23 @@ void Server::configure() {
   // `curl -X POST .../reset` stalled for the read timeout and then got a 400. The request
   // object handed here is the library's own mutable one (declared const only in the
   // handler's signature); saying "no body" before the body is read fixes that.
-  h.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+  // A declared size over the limit is refused here, from the headers: cpp-httplib would
+  // first read and discard the whole declared body, holding this handler thread for up to
+  // the 30 s read timeout per request (a few such clients stall every handler). The body is
+  // left unread, so the connection must not be reused: "Connection: close".
+  const size_t body_limit = sp.payload_limit_bytes;
+  h.set_pre_routing_handler([body_limit](const httplib::Request& req, httplib::Response& res) {
+    httplib::Headers& headers = const_cast<httplib::Request&>(req).headers;
     if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding"))
-      const_cast<httplib::Request&>(req).headers.emplace("Content-Length", "0");
-    return httplib::Server::HandlerResponse::Unhandled;
+      headers.emplace("Content-Length", "0");
+    if (!declares_too_large_body(req, body_limit))
+      return httplib::Server::HandlerResponse::Unhandled;
+    headers.erase("Connection");
+    headers.emplace("Connection", "close");
+    write_answer(ApiError{413, api_error_type(413), transport_message(413, body_limit),
+                          core::Json::object()},
+                 res);
+    return httplib::Server::HandlerResponse::Handled;
   });
 
   // The token is checked once the request has been read whole: answering 401 from a

@@ -3,6 +3,7 @@
 // window) implement it; an EGL surfaceless context can be added behind the same interface.
 #pragma once
 
+#include <mutex>
 #include <string>
 
 #include "core/common/result.h"
@@ -22,6 +23,15 @@ inline const GlContext*& context_current_on_this_thread() {
   return current;
 }
 
+// Held while a context is created or destroyed and while shaders are compiled: Mesa 22's
+// GLSL compiler shares tables between contexts that a compile on one thread and a context
+// teardown on another race on, crashing inside Mesa (seen in the HTTP fuzz replay, where an
+// evaluation's workers end while a new run compiles its shaders).
+inline std::mutex& gl_setup_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 class GlContext {
  public:
   virtual ~GlContext() = default;
@@ -32,6 +42,11 @@ class GlContext {
   virtual GlProc get_proc_address(const char* name) const = 0;
   // "llvmpipe (LLVM 15.0.6, 256 bits)", for logs and bench output.
   virtual std::string renderer() const = 0;
+  // Makes no context current on this thread if this one is. Mesa keeps each thread's current
+  // context by pointer, so a context destroyed on one thread while another still has it
+  // current crashes that thread's next MakeCurrent: headless contexts are released after
+  // every use. A no-op where one thread owns the context for good (the studio's window).
+  virtual void release() {}
 };
 
 }  // namespace cogddn::sim

@@ -48,6 +48,7 @@ core::Result<std::shared_ptr<OsMesaContext>> OsMesaContext::create(const OsMesaS
                          0};
   std::shared_ptr<OsMesaContext> out(new OsMesaContext());
   out->state_ = std::make_unique<State>();
+  std::lock_guard setup(gl_setup_mutex());
   out->state_->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!out->state_->context)
     return core::Error{"OSMesa", "cannot create an OpenGL 3.3 core context"};
@@ -62,6 +63,7 @@ core::Result<std::shared_ptr<OsMesaContext>> OsMesaContext::create(const OsMesaS
 
 OsMesaContext::~OsMesaContext() {
   if (context_current_on_this_thread() == this) context_current_on_this_thread() = nullptr;
+  std::lock_guard setup(gl_setup_mutex());
   if (state_ && state_->context) OSMesaDestroyContext(state_->context);
 }
 
@@ -72,6 +74,12 @@ core::Status OsMesaContext::make_current() {
     return core::Error{"OSMesa", "cannot make the context current"};
   current = this;
   return core::Ok{};
+}
+
+void OsMesaContext::release() {
+  if (!state_ || OSMesaGetCurrentContext() != state_->context) return;
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  if (context_current_on_this_thread() == this) context_current_on_this_thread() = nullptr;
 }
 
 GlProc OsMesaContext::get_proc_address(const char* name) const {

@@ -27,6 +27,7 @@ class OsMesaContext final : public GlContext {
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
   core::Status make_current() override;
+  void release() override;
   GlProc get_proc_address(const char* name) const override;
   std::string renderer() const override { return renderer_; }
 

@@ -15,6 +15,12 @@ namespace cogddn::sim {
 
 namespace {
 
+// Releases the context when a renderer call ends (GlContext::release says why).
+struct ReleaseOnExit {
+  GlContext& context;
+  ~ReleaseOnExit() { context.release(); }
+};
+
 // What the camera sees where there is nothing: the same pale sky as the window panes.
 constexpr float kSky[4] = {0.70f, 0.83f, 0.95f, 1.0f};
 
@@ -129,6 +135,8 @@ core::Result<std::unique_ptr<Renderer>> Renderer::create(const House& house,
   if (!table) return table.error();
   r->gl_ = *table;
   r->scene_ = build_scene(house, meshes, categories);
+  std::lock_guard setup(gl_setup_mutex());
+  const ReleaseOnExit release{*r->context_};
   if (auto up = r->upload(); !up) return up.error().within("renderer");
   return r;
 }
@@ -249,7 +257,9 @@ core::Status Renderer::upload() {
 }
 
 Renderer::~Renderer() {
-  if (!context_ || !context_->make_current().ok() || !gl_.DeleteBuffers) return;
+  if (!context_ || !context_->make_current().ok()) return;
+  const ReleaseOnExit release{*context_};
+  if (!gl_.DeleteBuffers) return;
   const GlTable& gl = gl_;
   gl.DeleteFramebuffers(1, &objects_.framebuffer);
   const GLuint attachments[3] = {objects_.color_texture, objects_.id_texture,
@@ -305,6 +315,7 @@ std::vector<Renderer::DrawnChunk> Renderer::visible_chunks(const core::Pose& pos
 
 core::Result<core::Frame> Renderer::render(const core::Pose& pose) {
   if (auto current = context_->make_current(); !current) return current.error().within("render");
+  const ReleaseOnExit release{*context_};
   const GlTable& gl = gl_;
   stats_ = {};
   const std::vector<DrawnChunk> chunks = visible_chunks(pose, &stats_.rooms_visible);

@@ -210,5 +210,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     del.path = "/v1/runs/" + id;
     (void)h.router.dispatch(del);
   }
+  // Evaluations stop with the input that started them: one left running would still be
+  // drawing when the process exits and its statics (LLVM's among them) are destroyed.
+  for (const auto& entry : h.ctx.evals->list()) {
+    entry->evaluation->cancel();
+    entry->evaluation->wait();
+  }
   return 0;
 }

@@ -23,11 +23,13 @@ inline const GlContext*& context_current_on_this_thread() {
   return current;
 }
 
-// Held while a context is created or destroyed and while shaders are compiled: Mesa 22's
-// GLSL compiler shares tables between contexts that a compile on one thread and a context
-// teardown on another race on, crashing inside Mesa (seen in the HTTP fuzz replay, where an
-// evaluation's workers end while a new run compiles its shaders).
-inline std::mutex& gl_setup_mutex() {
+// Held around every use of a GL context in this process: creation, teardown, uploads and
+// the GL half of every frame. Mesa 22's OSMesa contexts share one llvmpipe screen and its
+// LLVM JIT, which is not safe to run on two threads at once: in `cogddn eval --jobs 2` a
+// frame drawn on one worker while another compiled a new house's shaders crashed inside
+// Mesa in about one run in eight. Culling, read-back conversion, perception, planning and
+// reasoning stay outside it and run in parallel.
+inline std::mutex& gl_mutex() {
   static std::mutex m;
   return m;
 }

@@ -48,7 +48,7 @@ core::Result<std::shared_ptr<OsMesaContext>> OsMesaContext::create(const OsMesaS
                          0};
   std::shared_ptr<OsMesaContext> out(new OsMesaContext());
   out->state_ = std::make_unique<State>();
-  std::lock_guard setup(gl_setup_mutex());
+  std::lock_guard gl(gl_mutex());
   out->state_->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!out->state_->context)
     return core::Error{"OSMesa", "cannot create an OpenGL 3.3 core context"};
@@ -63,7 +63,7 @@ core::Result<std::shared_ptr<OsMesaContext>> OsMesaContext::create(const OsMesaS
 
 OsMesaContext::~OsMesaContext() {
   if (context_current_on_this_thread() == this) context_current_on_this_thread() = nullptr;
-  std::lock_guard setup(gl_setup_mutex());
+  std::lock_guard gl(gl_mutex());
   if (state_ && state_->context) OSMesaDestroyContext(state_->context);
 }
 

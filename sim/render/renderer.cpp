@@ -131,12 +131,12 @@ core::Result<std::unique_ptr<Renderer>> Renderer::create(const House& house,
   std::unique_ptr<Renderer> r(new Renderer());
   r->context_ = std::move(context);
   r->camera_ = camera;
+  r->scene_ = build_scene(house, meshes, categories);
+  std::lock_guard lock(gl_mutex());
+  const ReleaseOnExit release{*r->context_};
   auto table = GlTable::load(*r->context_);
   if (!table) return table.error();
   r->gl_ = *table;
-  r->scene_ = build_scene(house, meshes, categories);
-  std::lock_guard setup(gl_setup_mutex());
-  const ReleaseOnExit release{*r->context_};
   if (auto up = r->upload(); !up) return up.error().within("renderer");
   return r;
 }
@@ -257,6 +257,7 @@ core::Status Renderer::upload() {
 }
 
 Renderer::~Renderer() {
+  std::lock_guard lock(gl_mutex());
   if (!context_ || !context_->make_current().ok()) return;
   const ReleaseOnExit release{*context_};
   if (!gl_.DeleteBuffers) return;
@@ -314,9 +315,6 @@ std::vector<Renderer::DrawnChunk> Renderer::visible_chunks(const core::Pose& pos
 // [render] ------------------------------------------------------------------------------
 
 core::Result<core::Frame> Renderer::render(const core::Pose& pose) {
-  if (auto current = context_->make_current(); !current) return current.error().within("render");
-  const ReleaseOnExit release{*context_};
-  const GlTable& gl = gl_;
   stats_ = {};
   const std::vector<DrawnChunk> chunks = visible_chunks(pose, &stats_.rooms_visible);
   for (auto& c : counts_) c.clear();
@@ -331,7 +329,29 @@ core::Result<core::Frame> Renderer::render(const core::Pose& pose) {
     }
   }
   stats_.chunks = chunks.size();
+  auto drawn = draw(pose);
+  if (!drawn) return drawn.error();
+  core::Frame frame = std::move(drawn).value();
+  const size_t n = frame.pixel_count();
+  frame.rgb.resize(n * 3);
+  for (size_t i = 0; i < n; ++i) {
+    frame.rgb[3 * i + 0] = rgba_[4 * i + 0];
+    frame.rgb[3 * i + 1] = rgba_[4 * i + 1];
+    frame.rgb[3 * i + 2] = rgba_[4 * i + 2];
+  }
+  // Window depth to distance along the optical axis (the projection's inverse).
+  const float near_m = float(camera_.near_m), far_m = float(camera_.far_m);
+  const float a = 2.0f * near_m * far_m, b = far_m + near_m, c = far_m - near_m;
+  for (float& d : frame.depth_m)
+    d = d >= 1.0f ? std::numeric_limits<float>::infinity() : a / (b - (2.0f * d - 1.0f) * c);
+  return frame;
+}
 
+core::Result<core::Frame> Renderer::draw(const core::Pose& pose) {
+  std::lock_guard lock(gl_mutex());
+  if (auto current = context_->make_current(); !current) return current.error().within("render");
+  const ReleaseOnExit release{*context_};
+  const GlTable& gl = gl_;
   // The context may be shared (the studio's UI draws with it too): set every state used.
   gl.BindFramebuffer(GL_FRAMEBUFFER, objects_.framebuffer);
   gl.Viewport(0, 0, camera_.width, camera_.height);
@@ -382,7 +402,6 @@ core::Result<core::Frame> Renderer::render(const core::Pose& pose) {
   frame.height = camera_.height;
   frame.fov_deg = camera_.fov_deg;
   const size_t n = frame.pixel_count();
-  frame.rgb.resize(n * 3);
   frame.depth_m.resize(n);
   frame.ids.resize(n);
   rgba_.resize(n * 4);
@@ -402,17 +421,6 @@ core::Result<core::Frame> Renderer::render(const core::Pose& pose) {
   gl.BindVertexArray(0);
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
     return core::Error{"render", "GL error " + std::to_string(e)};
-
-  for (size_t i = 0; i < n; ++i) {
-    frame.rgb[3 * i + 0] = rgba_[4 * i + 0];
-    frame.rgb[3 * i + 1] = rgba_[4 * i + 1];
-    frame.rgb[3 * i + 2] = rgba_[4 * i + 2];
-  }
-  // Window depth to distance along the optical axis (the projection's inverse).
-  const float near_m = float(camera_.near_m), far_m = float(camera_.far_m);
-  const float a = 2.0f * near_m * far_m, b = far_m + near_m, c = far_m - near_m;
-  for (float& d : frame.depth_m)
-    d = d >= 1.0f ? std::numeric_limits<float>::infinity() : a / (b - (2.0f * d - 1.0f) * c);
   return frame;
 }
 

@@ -79,6 +79,9 @@ class Renderer {
  private:
   Renderer() = default;
   core::Status upload();
+  // The GL half of render(), under gl_mutex(): draws the batches counts_ and offsets_ hold
+  // and reads back ids, window depth and rgba_. The rest of render() runs unlocked.
+  core::Result<core::Frame> draw(const core::Pose& pose);
   // A chunk that passes room and frustum culling, and whether its simplified version will do.
   struct DrawnChunk {
     uint32_t chunk;

@@ -5,7 +5,9 @@
 // Sizes: --benchmark_filter, or COGDDN_LOAD_RUNS / COGDDN_LOAD_SECONDS.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "tests/reliability/load_driver.h"
 
@@ -37,6 +39,8 @@ void BM_FlakyModelLoad(benchmark::State& state) {
   state.counters["rss_before_mib"] = double(r.rss_before_kib) / 1024;
   state.counters["rss_peak_mib"] = double(r.rss_peak_kib) / 1024;
   state.counters["rss_after_mib"] = double(r.rss_after_kib) / 1024;
+  // What the step errors were (no answer, 5xx), so a nonzero count can be read.
+  for (const std::string& p : r.problems) std::fprintf(stderr, "load_bench: %s\n", p.c_str());
   if (r.unreported_failures > 0 || r.health_failures > 0)
     state.SkipWithError("failures went unreported or health failed");
 }

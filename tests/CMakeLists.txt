@@ -12,6 +12,11 @@ function(cogddn_test_binary name)
   target_link_libraries(${name} PRIVATE cogddn_sim cogddn_core cogddn_warnings GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE ${COGDDN_TEST_DEFINES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # GCC 12 misreports -Wmaybe-uninitialized inside std::regex's std::function members when
+  # built with -fsanitize=address (scripts/sanitize.sh); plain builds keep the warning.
+  if(CMAKE_CXX_FLAGS MATCHES "fsanitize=")
+    target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -71,16 +71,16 @@ ApiResult<std::optional<int64_t>> if_match_revision(const httplib::Request& req)
   if (!req.has_header("If-Match"))
     return precondition_required(
         "this change needs an If-Match header with the entry's ETag (its revision), so that a "
-        "stale edit "
-        "cannot overwrite another one");
-  std::string_view v = trim(req.get_header_value("If-Match"));
+        "stale edit cannot overwrite another one");
+  // get_header_value returns a copy: keep it alive while `v` looks into it.
+  const std::string header = req.get_header_value("If-Match");
+  std::string_view v = trim(header);
   if (v == "*") return std::optional<int64_t>{};
   if (v.substr(0, 2) == "W/") v.remove_prefix(2);
   if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
   const auto rev = parse_long(v);
   if (!rev || *rev < 1)
-    return bad_request("If-Match: \"" + req.get_header_value("If-Match") +
-                       "\" is not an entry revision such as \"3\"");
+    return bad_request("If-Match: \"" + header + "\" is not an entry revision such as \"3\"");
   return std::optional<int64_t>{int64_t(*rev)};
 }
 

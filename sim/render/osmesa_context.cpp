@@ -58,6 +58,8 @@ core::Result<std::shared_ptr<OsMesaContext>> OsMesaContext::create(const OsMesaS
   constexpr unsigned int kGlRenderer = 0x1F01;
   const unsigned char* name = get_string ? get_string(kGlRenderer) : nullptr;
   out->renderer_ = name ? reinterpret_cast<const char*>(name) : "unknown";
+  // Current only while in use, like every renderer call (GlContext::release says why).
+  out->release();
   return out;
 }
 

@@ -217,8 +217,9 @@ inline LoadReport run_load(const LoadSpec& spec) {
           std::lock_guard lock(mu);
           report.step_errors++;
           if (report.problems.size() < 5)
-            report.problems.push_back("create: " +
-                                      (created ? created->body : std::string("no answer")));
+            report.problems.push_back(
+                "create: " + (created ? created->body
+                                      : "no answer (" + httplib::to_string(created.error()) + ")"));
           return;
         }
         const std::string id = web::test::body_json(created)["id"];
@@ -240,7 +241,7 @@ inline LoadReport run_load(const LoadSpec& spec) {
               if (report.problems.size() < 5)
                 report.problems.push_back(
                     "step: " + (r ? std::to_string(r->status) + " " + r->body.substr(0, 300)
-                                  : std::string("no answer")));
+                                  : "no answer (" + httplib::to_string(r.error()) + ")"));
             }
           }
           if (r && r->status == 409) finished = true;

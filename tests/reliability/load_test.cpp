@@ -36,8 +36,14 @@ TEST(Load, ServerKeepsAnsweringAndReportsEveryFailedModelCall) {
   EXPECT_EQ(second.unreported_failures, 0) << problems_of(second);
   EXPECT_EQ(second.step_errors + second.health_failures, 0) << problems_of(second);
   const long growth_kib = second.rss_after_kib - first.rss_after_kib;
+#ifndef __SANITIZE_ADDRESS__
   EXPECT_LT(growth_kib, 96 * 1024) << "after wave 1: " << first.rss_after_kib
                                    << " KiB, after wave 2: " << second.rss_after_kib << " KiB";
+#else
+  // AddressSanitizer keeps up to 256 MB of freed memory in quarantine, so resident memory
+  // says nothing about leaks here; LeakSanitizer checks them at exit instead.
+  (void)growth_kib;
+#endif
   std::printf(
       "load: %ld steps (%ld with failed model calls), %ld model calls (%ld stalled, %ld garbage), "
       "health p99 %.1f ms, RSS %ld -> %ld -> %ld KiB\n",

@@ -89,9 +89,12 @@ struct Harness {
   }
 };
 
+// Lives across inputs, as a server does, until the replay's teardown.
+Harness* the_harness = nullptr;
+
 Harness& harness() {
-  static Harness* h = new Harness();  // lives for the whole process, as a server does
-  return *h;
+  if (!the_harness) the_harness = new Harness();
+  return *the_harness;
 }
 
 std::string percent_decoded(std::string_view s, bool plus_is_space) {
@@ -217,4 +220,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     entry->evaluation->wait();
   }
   return 0;
+}
+
+// Closes the runs the janitor has not yet disposed of and joins its thread: left running,
+// it could still be tearing down a renderer while exit() destroys Mesa's statics.
+extern "C" void fuzz_target_teardown() {
+  delete the_harness;
+  the_harness = nullptr;
 }

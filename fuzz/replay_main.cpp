@@ -12,6 +12,8 @@
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+// Optional: a target that keeps state across inputs (threads among it) ends it here.
+extern "C" __attribute__((weak)) void fuzz_target_teardown();
 
 namespace {
 
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
       ++total;
     }
   }
+  // Before exit() destroys the libraries' statics under any thread the target still runs.
+  if (fuzz_target_teardown) fuzz_target_teardown();
   std::printf("%zu inputs replayed without a crash\n", total);
   return 0;
 }

@@ -2,11 +2,12 @@
 
 #include <arpa/inet.h>
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "web/server_context.h"
@@ -115,6 +116,10 @@ core::Result<std::unique_ptr<Server>> Server::create(ServerSpec spec) {
                          "cannot bind (in use, or not an address of this machine)"};
     s->port_ = sp.port;
   }
+  // Debian's compiled cpp-httplib listens with a backlog of 5: a burst of clients (50 runs
+  // created at once in bench/load_bench) overflowed it and connections were reset before
+  // they were accepted. Calling listen() again on a listening socket resizes its backlog.
+  if (s->listen_socket_ >= 0) ::listen(s->listen_socket_, SOMAXCONN);
   return s;
 }
 
@@ -124,6 +129,10 @@ void Server::configure() {
   const ServerSpec& sp = ctx_->spec;
   // Without TCP_NODELAY a keep-alive client waits ~40 ms for each response (Nagle + delayed ACK).
   h.set_tcp_nodelay(true);
+  h.set_socket_options([this](socket_t sock) {
+    httplib::default_socket_options(sock);
+    listen_socket_ = int(sock);
+  });
   // One handler thread serves one connection for its whole keep-alive life.
   const size_t threads = size_t(sp.threads);
   h.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };

@@ -49,6 +49,7 @@ class Server {
   std::unique_ptr<httplib::Server> http_;
   Router router_;
   int port_ = 0;
+  int listen_socket_ = -1;  // as cpp-httplib created it, to widen its backlog after bind
   std::thread thread_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "sim/eval/eval_config.h"
 #include "web/request_io.h"
+#include "web/reserved_slot.h"
 #include "web/run_body.h"
 #include "web/server_context.h"
 
@@ -114,14 +115,7 @@ Answer start_eval(ServerContext& ctx, const Call& call) {
     e.type = "too_many_evals";
     return e;
   }
-  struct Release {
-    EvalRegistry& evals;
-    std::string id;
-    bool armed = true;
-    ~Release() {
-      if (armed) evals.release(id);
-    }
-  } release{*ctx.evals, *id};
+  ReservedSlot<EvalRegistry> release{*ctx.evals, *id};
   const std::string out_dir = ctx.evals_dir.empty() ? "" : ctx.evals_dir + "/" + *id;
   auto config = eval_config_of(ctx, std::move(body).value(), out_dir);
   if (!config) return config.error();

@@ -7,6 +7,7 @@
 #include "sim/render/frame_images.h"
 #include "web/overlays.h"
 #include "web/request_io.h"
+#include "web/reserved_slot.h"
 #include "web/run_body.h"
 #include "web/server_context.h"
 
@@ -167,14 +168,7 @@ Answer create_run(ServerContext& ctx, const Call& call) {
     e.type = "too_many_runs";
     return e;
   }
-  struct Release {
-    RunRegistry& runs;
-    std::string id;
-    bool armed = true;
-    ~Release() {
-      if (armed) runs.release(id);
-    }
-  } release{*ctx.runs, *id};
+  ReservedSlot<RunRegistry> release{*ctx.runs, *id};
 
   auto world = rb.inline_house ? ctx.factory->world_from_json(*rb.inline_house, "house.procthor")
                                : ctx.factory->world(rb.request.house);

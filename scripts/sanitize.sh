@@ -18,8 +18,11 @@ if [ ! -f build-asan/build.ninja ]; then
 fi
 cmake --build build-asan -j"$jobs"
 export LP_NUM_THREADS=1
-# Leaks are checked at exit; Mesa's JIT keeps allocations for the process (lsan_mesa.supp).
-export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:${ASAN_OPTIONS:-}"
+# Leaks are checked at exit; Mesa's JIT keeps allocations for the process (lsan_mesa.supp),
+# and Mesa's GLX driver must stay loaded until then to be judged at all (keep_modules.c).
+cc -shared -fPIC -o build-asan/keep_modules.so scripts/keep_modules.c
+export LD_PRELOAD="$PWD/build-asan/keep_modules.so${LD_PRELOAD:+:$LD_PRELOAD}"
+export ASAN_OPTIONS="detect_leaks=1:verify_asan_link_order=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_mesa.supp:print_suppressions=0:${LSAN_OPTIONS:-}"
 ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE fuzz "$@"

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/common/json_view.h"
+#include "core/common/utf8.h"
 #include "web/api_error.h"
 
 namespace cogddn::web {
@@ -20,12 +21,10 @@ struct Reply {
   std::string content_type = "application/json";
   std::vector<std::pair<std::string, std::string>> headers;
 
-  // A JSON document (pretty-printed bodies cost more than they help clients).
+  // A JSON document (pretty-printed bodies cost more than they help clients). Strings that
+  // echo the request, such as a path in an error, may not be UTF-8 (core::json_text).
   static Reply json(const core::Json& j, int status = 200) {
-    return Reply{status,
-                 j.dump(-1, ' ', false, core::Json::error_handler_t::replace),
-                 "application/json",
-                 {}};
+    return Reply{status, core::json_text(j), "application/json", {}};
   }
   static Reply bytes(std::string body, std::string content_type, int status = 200) {
     return Reply{status, std::move(body), std::move(content_type), {}};

@@ -84,7 +84,7 @@ void write_answer(const Answer& answer, httplib::Response& res) {
   res.status = e.status;
   if (e.status == 405 && e.details.contains("allow"))
     res.set_header("Allow", e.details["allow"].get<std::string>());
-  res.set_content(error_body(e).dump(), "application/json");
+  res.set_content(core::json_text(error_body(e)), "application/json");
 }
 
 }  // namespace cogddn::web

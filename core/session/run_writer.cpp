@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/common/image.h"
+#include "core/common/utf8.h"
 
 namespace cogddn::core {
 
@@ -33,7 +34,7 @@ Status write_json_file(const std::string& path, const Json& j) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    out << j.dump(2) << "\n";
+    out << json_text(j, 2) << "\n";
     if (!out) return Error{tmp, "write failed"};
   }
   std::error_code ec;
@@ -49,7 +50,7 @@ Status RunWriter::write_header(const Json& run) {
 }
 
 Status RunWriter::write_step(const StepRecord& record) {
-  const std::string line = step_record_to_json(record).dump() + "\n";
+  const std::string line = json_text(step_record_to_json(record)) + "\n";
   if (std::fwrite(line.data(), 1, line.size(), trace_) != line.size() || std::fflush(trace_) != 0)
     return Error{dir_ + "/trace.jsonl", "write failed"};
   return Ok{};
@@ -100,7 +101,8 @@ std::string new_run_dir(const std::string& root, const std::string& slug) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H-%M-%S", &tm);
   std::string clean;
-  for (char c : slug) clean += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
+  for (char c : slug)
+    clean += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
   if (clean.size() > 32) clean.resize(32);
   std::string base = root + "/" + stamp + (clean.empty() ? "" : "_" + clean);
   std::string dir = base;

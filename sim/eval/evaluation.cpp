@@ -13,6 +13,7 @@
 #include <set>
 
 #include "core/catalog/category_table.h"
+#include "core/common/utf8.h"
 #include "core/kb/store.h"
 #include "core/match/instruction_set.h"
 #include "core/runtime/agent_factory.h"
@@ -446,7 +447,7 @@ void Evaluation::run() {
         const int64_t index = r.episode.index;
         // Logged even when empty: a later line replaces an earlier one of a run cut short.
         auto logged = s.writes_log->append(index, r.episode.round, entries);
-        const std::string line = core::episode_result_to_json(r).dump() + "\n";
+        const std::string line = core::json_text(core::episode_result_to_json(r)) + "\n";
         std::lock_guard lock(s.mu);
         if (!logged && sink_error.empty()) sink_error = logged.error().message();
         if (std::fwrite(line.data(), 1, line.size(), s.results_file) != line.size() ||

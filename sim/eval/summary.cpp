@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/common/utf8.h"
+
 namespace cogddn::sim {
 
 namespace {
@@ -37,8 +39,10 @@ std::string default_memory(const core::AgentConfig& a) {
 core::TableRow summary_row(const SummaryInputs& in, const core::EvalMetrics& metrics) {
   core::TableRow row;
   row.method = eval_label(in.config);
-  row.modality = common_value(in.results, &core::EpisodeResult::modality, default_modality(in.config.agent));
-  row.memory = common_value(in.results, &core::EpisodeResult::memory_mode, default_memory(in.config.agent));
+  row.modality =
+      common_value(in.results, &core::EpisodeResult::modality, default_modality(in.config.agent));
+  row.memory =
+      common_value(in.results, &core::EpisodeResult::memory_mode, default_memory(in.config.agent));
   row.cells = metrics.cells;
   return row;
 }
@@ -49,25 +53,27 @@ core::Json make_summary(const SummaryInputs& in) {
   const core::Json metrics = core::eval_metrics_to_json(m);
   core::Json provenance = in.provenance;
   provenance["config"] = eval_config_to_json(in.config);
-  core::Json out = {{"format", "cogddn-eval-summary"},
-                    {"version", 1},
-                    {"label", row.method},
-                    {"modality", row.modality},
-                    {"memory", row.memory},
-                    {"state", in.state},
-                    {"complete", in.state == "finished" && long(in.results.size()) >= in.total_episodes},
-                    {"episodes", long(in.results.size())},
-                    {"total_episodes", in.total_episodes},
-                    {"shard", std::to_string(in.config.shard_index) + "/" + std::to_string(in.config.shard_count)},
-                    {"cells", metrics["cells"]},
-                    {"overall", metrics["overall"]},
-                    {"rounds", metrics["rounds"]},
-                    {"by_category", metrics["by_category"]},
-                    {"rejected_draws", core::rejected_draws_to_json(in.rejected)},
-                    {"kb", in.kb},
-                    {"timing", in.timing},
-                    {"provenance", provenance},
-                    {"warnings", in.warnings}};
+  core::Json out = {
+      {"format", "cogddn-eval-summary"},
+      {"version", 1},
+      {"label", row.method},
+      {"modality", row.modality},
+      {"memory", row.memory},
+      {"state", in.state},
+      {"complete", in.state == "finished" && long(in.results.size()) >= in.total_episodes},
+      {"episodes", long(in.results.size())},
+      {"total_episodes", in.total_episodes},
+      {"shard",
+       std::to_string(in.config.shard_index) + "/" + std::to_string(in.config.shard_count)},
+      {"cells", metrics["cells"]},
+      {"overall", metrics["overall"]},
+      {"rounds", metrics["rounds"]},
+      {"by_category", metrics["by_category"]},
+      {"rejected_draws", core::rejected_draws_to_json(in.rejected)},
+      {"kb", in.kb},
+      {"timing", in.timing},
+      {"provenance", provenance},
+      {"warnings", in.warnings}};
   core::UsageTotals usage;
   for (const core::EpisodeResult& r : in.results) usage += r.usage;
   if (!usage.empty()) out["usage"] = core::usage_to_json(usage);
@@ -84,35 +90,44 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
   out += "State: " + in.state + ", " + std::to_string(in.results.size()) + " of " +
          std::to_string(in.total_episodes) + " episodes";
   if (in.config.shard_count > 1)
-    out += " (shard " + std::to_string(in.config.shard_index) + "/" + std::to_string(in.config.shard_count) + ")";
+    out += " (shard " + std::to_string(in.config.shard_index) + "/" +
+           std::to_string(in.config.shard_count) + ")";
   out += ". Source " + in.provenance.value("git_commit", std::string("unknown")) +
          (in.provenance.value("git_dirty", false) ? " (with uncommitted changes)" : "") + ".\n\n";
   if (!in.error.empty()) out += "**Error:** " + in.error + "\n\n";
   out += "## Results\n\n" + core::table_markdown({row}, cells) + "\n";
   out += "## With 95 % intervals\n\n" + core::intervals_markdown({row}, cells) + "\n";
-  out += "NSR and SSR: Wilson score intervals; SPL: the Wilson interval at the mean SPL (conservative for a "
-         "[0, 1] variable).\n\n";
+  out +=
+      "NSR and SSR: Wilson score intervals; SPL: the Wilson interval at the mean SPL (conservative "
+      "for a "
+      "[0, 1] variable).\n\n";
   if (m.rounds.size() > 1 || in.config.reflection_rounds > 0) {
     out += "## Reflection rounds\n\n" + core::rounds_markdown(m.rounds) + "\n";
     out += "![NSR, SPL and SSR per round](reflection.png)\n\n";
   }
-  out += "## Failures\n\n| Cell | Episodes | Succeeded | never matched | wrong Done | timed out | stuck | agent failed |\n"
-         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  out +=
+      "## Failures\n\n| Cell | Episodes | Succeeded | never matched | wrong Done | timed out | "
+      "stuck | agent failed |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [cell, b] : m.cells) {
     auto count = [&failures = b.failures](const char* reason) {
       auto it = failures.find(reason);
       return std::to_string(it == failures.end() ? 0 : it->second);
     };
     out += "| " + cell + " | " + std::to_string(b.episodes) + " | " +
-           std::to_string(long(b.nsr.value * double(b.episodes) + 0.5)) + " | " + count("never matched") + " | " +
-           count("wrong Done") + " | " + count("timed out") + " | " + count("stuck") + " | " + count("agent failed") +
-           " |\n";
+           std::to_string(long(b.nsr.value * double(b.episodes) + 0.5)) + " | " +
+           count("never matched") + " | " + count("wrong Done") + " | " + count("timed out") +
+           " | " + count("stuck") + " | " + count("agent failed") + " |\n";
   }
   if (!in.rejected.empty()) {
-    out += "\n## Episode sampling\n\nOnly solvable draws count (a free pose within 1.5 m of a goal object sees it, "
-           "reachable from the start). Draws rejected:\n\n| Cell | unsolvable | no usable category |\n|---|---:|---:|\n";
+    out +=
+        "\n## Episode sampling\n\nOnly solvable draws count (a free pose within 1.5 m of a goal "
+        "object sees it, "
+        "reachable from the start). Draws rejected:\n\n| Cell | unsolvable | no usable category "
+        "|\n|---|---:|---:|\n";
     for (const auto& [cell, r] : in.rejected)
-      out += "| " + cell + " | " + std::to_string(r.unsolvable) + " | " + std::to_string(r.no_category) + " |\n";
+      out += "| " + cell + " | " + std::to_string(r.unsolvable) + " | " +
+             std::to_string(r.no_category) + " |\n";
   }
   if (!in.warnings.empty()) {
     out += "\n## Warnings\n\n";
@@ -120,7 +135,8 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
   }
   core::Json provenance = in.provenance;
   provenance["config"] = eval_config_to_json(in.config);
-  out += "\n## Provenance\n\n```json\n" + core::Json{{"provenance", provenance}, {"kb", in.kb}}.dump(2) + "\n```\n";
+  out += "\n## Provenance\n\n```json\n" +
+         core::Json{{"provenance", provenance}, {"kb", in.kb}}.dump(2) + "\n```\n";
   return out;
 }
 
@@ -143,7 +159,8 @@ core::Status write_summary_files(const std::string& dir, const SummaryInputs& in
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const core::EvalMetrics m = core::aggregate(in.results);
-  if (auto s = write_text_atomically(dir + "/summary.json", make_summary(in).dump(2) + "\n"); !s) return s;
+  if (auto s = write_text_atomically(dir + "/summary.json", make_summary(in).dump(2) + "\n"); !s)
+    return s;
   if (auto s = write_text_atomically(dir + "/summary.md", summary_markdown(in, m)); !s) return s;
   std::vector<std::string> cells;
   for (const auto& [cell, _] : m.cells) cells.push_back(cell);
@@ -151,14 +168,17 @@ core::Status write_summary_files(const std::string& dir, const SummaryInputs& in
   return write_text_atomically(dir + "/summary.csv", core::table_csv({summary_row(in, m)}, cells));
 }
 
-core::Status write_results_jsonl(const std::string& path, const std::vector<core::EpisodeResult>& results) {
+core::Status write_results_jsonl(const std::string& path,
+                                 const std::vector<core::EpisodeResult>& results) {
   std::vector<const core::EpisodeResult*> sorted;
   for (const core::EpisodeResult& r : results) sorted.push_back(&r);
-  std::stable_sort(sorted.begin(), sorted.end(), [](const core::EpisodeResult* a, const core::EpisodeResult* b) {
-    return a->episode.index < b->episode.index;
-  });
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const core::EpisodeResult* a, const core::EpisodeResult* b) {
+                     return a->episode.index < b->episode.index;
+                   });
   std::string text;
-  for (const core::EpisodeResult* r : sorted) text += core::episode_result_to_json(*r).dump() + "\n";
+  for (const core::EpisodeResult* r : sorted)
+    text += core::json_text(core::episode_result_to_json(*r)) + "\n";
   return write_text_atomically(path, text);
 }
 

@@ -13,11 +13,20 @@ using core::JsonView;
 
 namespace {
 
+// Metres for positions, degrees for rotations. ProcTHOR houses span tens of metres; beyond
+// this a file is broken, and its numbers would overflow the navigation raster's cell indices.
+constexpr double kMaxCoordinate = 1e4;
+
 Vec3 read_vec3(const JsonView& v) {
-  return {v["x"].number(), v.get("y") ? v["y"].number() : 0.0, v["z"].number()};
+  const auto coordinate = [](const JsonView& c) {
+    return c.number_in(-kMaxCoordinate, kMaxCoordinate);
+  };
+  return {coordinate(v["x"]), v.get("y") ? coordinate(v["y"]) : 0.0, coordinate(v["z"])};
 }
 
-Json write_vec3(const Vec3& p) { return Json{{"x", p.x}, {"y", p.y}, {"z", p.z}}; }
+Json write_vec3(const Vec3& p) {
+  return Json{{"x", p.x}, {"y", p.y}, {"z", p.z}};
+}
 
 // Everything of `obj` except the keys the model types itself.
 Json extras(const Json& obj, std::initializer_list<const char*> typed) {
@@ -85,8 +94,8 @@ WallHole read_hole(const JsonView& h, const House& house) {
   if (hole.hole_max.x <= hole.hole_min.x || hole.hole_max.y <= hole.hole_min.y)
     poly.fail("max corner must lie right of and above the min corner");
   hole.asset_position = h.get("assetPosition") ? read_vec3(h["assetPosition"]) : Vec3{};
-  hole.extra = extras(h.raw(), {"id", "assetId", "room0", "room1", "wall0", "wall1",
-                                "holePolygon", "assetPosition"});
+  hole.extra = extras(h.raw(), {"id", "assetId", "room0", "room1", "wall0", "wall1", "holePolygon",
+                                "assetPosition"});
   return hole;
 }
 
@@ -122,6 +131,13 @@ core::Result<House> parse_house(const Json& json, const std::string& source,
         const std::string s = schema->str();
         if (s.rfind("1.", 0) != 0) schema->fail("unsupported schema \"" + s + "\" (reads 1.x)");
       }
+      // House::agent_start reads these; check them here so a bad start pose is a load error.
+      if (auto agent = meta->get("agent")) {
+        if (!agent->is_object()) agent->fail("expected an object");
+        if (auto position = agent->get("position")) (void)read_vec3(*position);
+        if (auto rotation = agent->get("rotation")) (void)read_vec3(*rotation);
+        if (auto horizon = agent->get("horizon")) (void)horizon->number_in(-90, 90);
+      }
       house.metadata = meta->raw();
     }
     if (auto pp = root.get("proceduralParameters")) house.procedural_parameters = pp->raw();
@@ -152,9 +168,8 @@ core::Result<House> parse_house(const Json& json, const std::string& source,
       house.walls.push_back(std::move(wall));
     }
 
-    for (auto [key, list, was_null] :
-         {std::tuple{"doors", &house.doors, &house.doors_null},
-          {"windows", &house.windows, &house.windows_null}}) {
+    for (auto [key, list, was_null] : {std::tuple{"doors", &house.doors, &house.doors_null},
+                                       {"windows", &house.windows, &house.windows_null}}) {
       if (!root.has(key)) continue;
       JsonView holes = root[key];
       if (holes.is_null()) {
@@ -287,7 +302,9 @@ Json house_to_json(const House& house) {
   return j;
 }
 
-std::string house_to_text(const House& house) { return house_to_json(house).dump(2) + "\n"; }
+std::string house_to_text(const House& house) {
+  return house_to_json(house).dump(2) + "\n";
+}
 
 core::Status save_house(const House& house, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

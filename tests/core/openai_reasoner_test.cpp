@@ -440,6 +440,22 @@ TEST(OpenAiReasoner, GarbageRepliesFallBackToTheBuiltinMarkedInTheTrace) {
     }());
     EXPECT_EQ(j["thought"]["exchanges"][2]["fallback"], true);
   }
+  for (const int status : {200, 503}) {
+    // Bytes that are not UTF-8, as a broken proxy may send: the errors that quote them must
+    // still be writable to the trace.
+    TestModelServer server;
+    server.set_responder([status](const Json&) {
+      return ScriptedReply{status, "\x8e\xff{\"error\": \"\xc3(\"}", {}, false};
+    });
+    auto reasoner = openai(test::test_settings(server));
+    const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+    ASSERT_FALSE(t.decision.empty()) << status;
+    ASSERT_FALSE(t.exchanges.empty());
+    EXPECT_FALSE(t.exchanges[0].error.empty()) << status;
+    StepRecord r;
+    r.thought = t;
+    EXPECT_NO_THROW((void)step_record_to_json(r).dump()) << status << ": " << t.exchanges[0].error;
+  }
 }
 
 TEST(OpenAiReasoner, ATruncatedReplyIsAskedForAgainWithMoreTokens) {

@@ -128,6 +128,22 @@ TEST(ProcthorIo, ErrorsNameTheFileAndTheJsonPath) {
             std::string::npos)
       << r.error().message();
 
+  // fuzz/corpus/house_loader/crash_far_object_position.json: a far-off object overflowed the
+  // navigation raster's indices
+  r = parse_text(
+      std::string(R"({"rooms":[)") + kMinimalRoom +
+      R"(],"walls":[],"objects":[{"id":"a","assetId":"Mug_1","position":{"x":7.7e76,"y":1,"z":1}}]})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "bad.json: objects[0].position.x: value 7.7e+76 outside [-10000, 10000]");
+
+  // crash_agent_position_not_object.json: the start pose used to be read only when a run began
+  r = parse_text(std::string(R"({"metadata":{"agent":{"position":true}},"rooms":[)") +
+                 kMinimalRoom + R"(],"walls":[]})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message(),
+            "bad.json: metadata.agent.position: expected an object with \"x\", got a boolean");
+
   r = parse_text(R"({"rooms":[], "walls": 3})");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "bad.json: walls: expected an array, got a number");

@@ -145,6 +145,17 @@ TEST(Server, UnknownRoutesAndMethodsAnswerInTheErrorShape) {
   expect_error(c->Put("/v1/runs", "{}", "application/json"), 405, "method_not_allowed");
 }
 
+// fuzz/corpus/http_handlers/crash_invalid_utf8_path: the error message echoes the path, and a byte
+// that is not UTF-8 made the JSON writer throw.
+TEST(Server, APathThatIsNotUtf8StillGetsAJsonError) {
+  TempDir dir;
+  TestServer s(test::test_spec(dir));
+  auto c = s.client();
+  const core::Json e = expect_error(c->Get("/v1/%8Eruns"), 404, "not_found");
+  EXPECT_NE(e["message"].get<std::string>().find("/v1/\xEF\xBF\xBDruns"), std::string::npos);
+  expect_error(c->Delete("/v1/runs/%FF"), 404, "not_found");
+}
+
 TEST(Server, AHostBeyondLoopbackNeedsAToken) {
   TempDir dir;
   ServerSpec spec = test::test_spec(dir);

@@ -10,6 +10,8 @@
 #include <set>
 #include <thread>
 
+#include "core/common/utf8.h"
+
 namespace cogddn::core {
 
 namespace {
@@ -110,7 +112,7 @@ ChatResult Endpoint::parse_success(const std::string& body) const {
   ChatFailure bad{ChatFailure::Kind::BadReply, {}, "", 0, 0};
   const Json j = Json::parse(body, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) {
-    bad.message = "the reply is not JSON: " + redact(body).substr(0, 200);
+    bad.message = "the reply is not JSON: " + utf8_excerpt(redact(body), 200);
     return bad;
   }
   if (!j.contains("choices") || !j["choices"].is_array() || j["choices"].empty() ||

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "core/common/utf8.h"
+
 namespace cogddn::core {
 
 namespace {
@@ -77,7 +79,7 @@ ServerError parse_error_body(int status, std::string_view body) {
     }
   }
   if (e.message.empty() && !j.is_object()) {
-    std::string text(body.substr(0, 300));
+    std::string text = utf8_excerpt(body, 300);
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
     e.message = text;
   }

@@ -3,10 +3,8 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "core/common/json_view.h"
@@ -41,32 +39,14 @@ struct Reply {
   }
 };
 
-// Either a T or an ApiError, like core::Result. Accessing the wrong alternative throws (a
-// programmer error, which the server's exception handler still answers as a JSON 500).
+inline std::string error_message(const ApiError& e) {
+  return e.message;
+}
+
+// A T or an ApiError. Accessing the wrong alternative throws (a programmer error, which the
+// server's exception handler still answers as a JSON 500).
 template <class T>
-class ApiResult {
- public:
-  ApiResult(T value) : v_(std::move(value)) {}
-  ApiResult(ApiError error) : v_(std::move(error)) {}
-
-  bool ok() const { return v_.index() == 0; }
-  explicit operator bool() const { return ok(); }
-  T& value() & { return check(), std::get<0>(v_); }
-  const T& value() const& { return check(), std::get<0>(v_); }
-  T&& value() && { return check(), std::get<0>(std::move(v_)); }
-  T* operator->() { return &value(); }
-  T& operator*() & { return value(); }
-  const ApiError& error() const {
-    if (ok()) throw std::logic_error("ApiResult::error() on a value");
-    return std::get<1>(v_);
-  }
-
- private:
-  void check() const {
-    if (!ok()) throw std::logic_error("ApiResult::value() on an error: " + std::get<1>(v_).message);
-  }
-  std::variant<T, ApiError> v_;
-};
+using ApiResult = core::Expected<T, ApiError>;
 
 using Answer = ApiResult<Reply>;
 

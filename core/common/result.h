@@ -23,12 +23,18 @@ struct Error {
   }
 };
 
-// Either a T or an Error. Accessing the wrong alternative is a programmer error and throws.
-template <class T>
-class Result {
+// How an error reads in the exception a misuse throws; each error type has one, found by
+// argument-dependent lookup.
+inline std::string error_message(const Error& e) {
+  return e.message();
+}
+
+// Either a T or an E. Accessing the wrong alternative is a programmer error and throws.
+template <class T, class E>
+class Expected {
  public:
-  Result(T value) : v_(std::move(value)) {}
-  Result(Error error) : v_(std::move(error)) {}
+  Expected(T value) : v_(std::move(value)) {}
+  Expected(E error) : v_(std::move(error)) {}
 
   bool ok() const { return v_.index() == 0; }
   explicit operator bool() const { return ok(); }
@@ -41,17 +47,21 @@ class Result {
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
 
-  const Error& error() const {
-    if (ok()) throw std::logic_error("Result::error() on a value");
+  const E& error() const {
+    if (ok()) throw std::logic_error("error() on a value");
     return std::get<1>(v_);
   }
 
  private:
   void check() const {
-    if (!ok()) throw std::logic_error("Result::value() on an error: " + std::get<1>(v_).message());
+    if (!ok()) throw std::logic_error("value() on an error: " + error_message(std::get<1>(v_)));
   }
-  std::variant<T, Error> v_;
+  std::variant<T, E> v_;
 };
+
+// A T or an Error: what operations on user input return.
+template <class T>
+using Result = Expected<T, Error>;
 
 // Success without a value.
 struct Ok {};

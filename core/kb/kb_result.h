@@ -1,14 +1,12 @@
-// Value-or-error for the knowledge base. Like core::Result, but every error carries a kind
+// Value-or-error for the knowledge base. A core::Expected whose error carries a kind
 // so that callers can react to it: the HTTP routes map NotFound to 404, Conflict (a stale
 // revision) to 409, Invalid to 400, Busy to 503 and Io to 500.
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <variant>
 
 #include "core/common/result.h"
 
@@ -60,36 +58,12 @@ inline KbError kb_error(KbErrorKind kind, const Error& error) {
   return {kind, error.where, error.what, 0};
 }
 
-// Either a T or a KbError. Accessing the wrong alternative is a programmer error and throws.
+inline std::string error_message(const KbError& e) {
+  return e.message();
+}
+
 template <class T>
-class KbResult {
- public:
-  KbResult(T value) : v_(std::move(value)) {}
-  KbResult(KbError error) : v_(std::move(error)) {}
-
-  bool ok() const { return v_.index() == 0; }
-  explicit operator bool() const { return ok(); }
-
-  T& value() & { return check(), std::get<0>(v_); }
-  const T& value() const& { return check(), std::get<0>(v_); }
-  T&& value() && { return check(), std::get<0>(std::move(v_)); }
-  T* operator->() { return &value(); }
-  const T* operator->() const { return &value(); }
-  T& operator*() & { return value(); }
-  const T& operator*() const& { return value(); }
-
-  const KbError& error() const {
-    if (ok()) throw std::logic_error("KbResult::error() on a value");
-    return std::get<1>(v_);
-  }
-
- private:
-  void check() const {
-    if (!ok())
-      throw std::logic_error("KbResult::value() on an error: " + std::get<1>(v_).message());
-  }
-  std::variant<T, KbError> v_;
-};
+using KbResult = Expected<T, KbError>;
 
 using KbStatus = KbResult<Ok>;
 

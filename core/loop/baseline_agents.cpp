@@ -5,15 +5,12 @@
 
 namespace cogddn::core {
 
-void RandomAgent::reset(const std::string&, uint64_t episode_seed) { rng_ = Rng(episode_seed ^ 0x52414E44ull); }
+void RandomAgent::reset(const std::string&, uint64_t episode_seed) {
+  rng_ = Rng(episode_seed ^ 0x52414E44ull);
+}
 
 StepRecord RandomAgent::decide(const Observation& obs) {
-  StepRecord rec;
-  rec.step = obs.step;
-  rec.pose = obs.pose;
-  rec.frame = obs.frame;
-  rec.labels = obs.labels;
-  rec.last_action_success = obs.last_action_success;
+  StepRecord rec = record_of(obs);
   rec.process = StepProcess::Baseline;
   rec.memory_mode = "none";
   rec.modality = "none";
@@ -22,7 +19,8 @@ StepRecord RandomAgent::decide(const Observation& obs) {
   if (a == Action::Done && obs.frame) {
     const int w = obs.frame->width, h = obs.frame->height;
     const int x0 = int(rng_.below(uint64_t(w))), y0 = int(rng_.below(uint64_t(h)));
-    const int x1 = x0 + 1 + int(rng_.below(uint64_t(w - x0))), y1 = y0 + 1 + int(rng_.below(uint64_t(h - y0)));
+    const int x1 = x0 + 1 + int(rng_.below(uint64_t(w - x0))),
+              y1 = y0 + 1 + int(rng_.below(uint64_t(h - y0)));
     rec.selected_box = PixelBox{x0, y0, x1, y1};
   }
   rec.thought.decision = {a};
@@ -57,12 +55,7 @@ void OracleAgent::reset(const std::string&, uint64_t) {
 }
 
 StepRecord OracleAgent::decide(const Observation& obs) {
-  StepRecord rec;
-  rec.step = obs.step;
-  rec.pose = obs.pose;
-  rec.frame = obs.frame;
-  rec.labels = obs.labels;
-  rec.last_action_success = obs.last_action_success;
+  StepRecord rec = record_of(obs);
   rec.process = StepProcess::Baseline;
   rec.memory_mode = "oracle";
   rec.modality = "privileged (house and object positions)";
@@ -76,7 +69,8 @@ StepRecord OracleAgent::decide(const Observation& obs) {
   }
   Action a = Action::Done;
   if (!plan_.empty()) a = plan_.front(), plan_.pop_front();
-  if (a == Action::Done && obs.frame) rec.selected_box = largest_goal_box(*obs.frame, oracle_->objects_of(goals_));
+  if (a == Action::Done && obs.frame)
+    rec.selected_box = largest_goal_box(*obs.frame, oracle_->objects_of(goals_));
   rec.action = a;
   rec.thought.decision = {a};
   return rec;

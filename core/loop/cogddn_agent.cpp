@@ -20,7 +20,9 @@ double ms_since(Clock::time_point t0) {
 
 }  // namespace
 
-const char* memory_mode_name(MemoryMode m) { return m == MemoryMode::Map ? "map" : "short"; }
+const char* memory_mode_name(MemoryMode m) {
+  return m == MemoryMode::Map ? "map" : "short";
+}
 
 std::optional<MemoryMode> parse_memory_mode(std::string_view name) {
   if (name == "short") return MemoryMode::Short;
@@ -59,8 +61,8 @@ void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
 }
 
 std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
-                                                         const std::vector<Detection>& dets,
-                                                         const std::vector<Match>& matched) {
+                                                        const std::vector<Detection>& dets,
+                                                        const std::vector<Match>& matched) {
   if (!matched.empty()) {
     // Keep the object already being approached; otherwise the nearest of the best-scored.
     const Match* pick = nullptr;
@@ -69,12 +71,14 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
     if (!pick) {
       const double top = matched.front().score;
       for (const Match& m : matched)
-        if (m.score >= top - 0.15 && (!pick || dets[m.detection].distance_m < dets[pick->detection].distance_m))
+        if (m.score >= top - 0.15 &&
+            (!pick || dets[m.detection].distance_m < dets[pick->detection].distance_m))
           pick = &m;
     }
     const Detection& d = dets[pick->detection];
     target_ = Remembered{d.instance_id, pick->category,
-                         level_to_world(d.box3d.center, obs.pose, spec_.camera_height_m), d.box, obs.step};
+                         level_to_world(d.box3d.center, obs.pose, spec_.camera_height_m), d.box,
+                         obs.step};
     TargetEstimate t = target_from_detection(d, spec_.camera_height_m);
     t.category = pick->category;
     return t;
@@ -84,17 +88,17 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
     return std::nullopt;
   }
   const Vec3 level = world_to_level(target_->world, obs.pose, spec_.camera_height_m);
-  return TargetEstimate{target_->category, bearing_deg_of(level), horizontal_distance_m(level),
-                        target_->world.y, false, std::nullopt, obs.step - target_->last_seen_step};
+  return TargetEstimate{target_->category,
+                        bearing_deg_of(level),
+                        horizontal_distance_m(level),
+                        target_->world.y,
+                        false,
+                        std::nullopt,
+                        obs.step - target_->last_seen_step};
 }
 
 StepRecord CogDdnAgent::decide(const Observation& obs) {
-  StepRecord rec;
-  rec.step = obs.step;
-  rec.pose = obs.pose;
-  rec.last_action_success = obs.last_action_success;
-  rec.frame = obs.frame;
-  rec.labels = obs.labels;
+  StepRecord rec = record_of(obs);
   rec.memory_mode = memory_mode_name(spec_.memory);
   rec.modality = modality();
   rec.obstacle_flag = obstacle_flag_;
@@ -158,7 +162,7 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     const Hindrance h = *pending_hindrance_;
     pending_hindrance_.reset();
     const View before{last_->obs, last_->detections, last_->free_space};
-    ReflectInput rin{demand_, h, before, last_->thought, last_->process, last_->matched,
+    ReflectInput rin{demand_,       h,    before,  last_->thought, last_->process, last_->matched,
                      last_->target, view, memory_, map()};
     thought = reasoner_->reflect(rin);
     rec.hindrance = h;
@@ -215,8 +219,9 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
                                                 ? kb_->nearest(s, spec_.kb_neighbours)
                                                 : std::vector<KbMatch>{};
       for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);
-      ExploitInput in{demand_, view, matched, *target, memory_, obstacle_flag_, map(), examples,
-                      spec_.exploit_single_action};
+      ExploitInput in{demand_, view,     matched,
+                      *target, memory_,  obstacle_flag_,
+                      map(),   examples, spec_.exploit_single_action};
       thought = reasoner_->exploit(in);
       rec.process = thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
       if (!thought.decision.empty()) {
@@ -232,7 +237,8 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
       action = plan_.front();
       plan_.pop_front();
       rec.process = StepProcess::ExploreQueued;
-      thought.description = "Nothing in view satisfies the demand; continuing the exploration plan.";
+      thought.description =
+          "Nothing in view satisfies the demand; continuing the exploration plan.";
       thought.reasoning = last_ ? last_->thought.reasoning : "";
       thought.decision = {*action};
     } else {
@@ -261,8 +267,11 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
 
   // Keep the state for reflection, unless this step is itself following a correction.
   if (rec.process != StepProcess::ReflectQueued && rec.process != StepProcess::Reflect) {
-    Snapshot snap{obs, dets, fs, thought, process_kind, matched, target,
-                  make_situation(process_kind, fs, obs.pose, target, obstacle_flag_), obs.step};
+    Snapshot snap{obs,          dets,
+                  fs,           thought,
+                  process_kind, matched,
+                  target,       make_situation(process_kind, fs, obs.pose, target, obstacle_flag_),
+                  obs.step};
     last_ = std::move(snap);
   }
   return rec;
@@ -283,8 +292,10 @@ void CogDdnAgent::observe_result(const StepRecord& record, const ActResult& resu
   const bool exploiting = target_.has_value();
   double target_distance = 0;
   if (target_)
-    target_distance = horizontal_distance_m(world_to_level(target_->world, result.pose, spec_.camera_height_m));
-  auto h = hindrance_.observe(*record.action, result.success, result.pose, exploiting, target_distance);
+    target_distance =
+        horizontal_distance_m(world_to_level(target_->world, result.pose, spec_.camera_height_m));
+  auto h =
+      hindrance_.observe(*record.action, result.success, result.pose, exploiting, target_distance);
   if (h && spec_.reflection && record.process != StepProcess::Reflect) pending_hindrance_ = h;
 }
 

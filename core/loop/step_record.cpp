@@ -7,15 +7,21 @@ namespace cogddn::core {
 namespace {
 
 constexpr std::pair<StepProcess, const char*> kProcessNames[] = {
-    {StepProcess::Explore, "explore"},   {StepProcess::ExploreQueued, "explore-queued"},
-    {StepProcess::Exploit, "exploit"},   {StepProcess::ExploitKb, "exploit-kb"},
+    {StepProcess::Explore, "explore"},
+    {StepProcess::ExploreQueued, "explore-queued"},
+    {StepProcess::Exploit, "exploit"},
+    {StepProcess::ExploitKb, "exploit-kb"},
     {StepProcess::ExploitQueued, "exploit-queued"},
-    {StepProcess::Reflect, "reflect"},   {StepProcess::ReflectQueued, "reflect-queued"},
-    {StepProcess::Manual, "manual"},     {StepProcess::Baseline, "baseline"},
+    {StepProcess::Reflect, "reflect"},
+    {StepProcess::ReflectQueued, "reflect-queued"},
+    {StepProcess::Manual, "manual"},
+    {StepProcess::Baseline, "baseline"},
     {StepProcess::None, "none"},
 };
 
-Json box_to_json(const PixelBox& b) { return Json::array({b.x0, b.y0, b.x1, b.y1}); }
+Json box_to_json(const PixelBox& b) {
+  return Json::array({b.x0, b.y0, b.x1, b.y1});
+}
 
 PixelBox box_from_json(const JsonView& j) {
   if (j.size() != 4) j.fail("expected [x0, y0, x1, y1]");
@@ -23,7 +29,9 @@ PixelBox box_from_json(const JsonView& j) {
           int(j.at(3).integer())};
 }
 
-Json vec3_to_json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+Json vec3_to_json(const Vec3& v) {
+  return Json::array({v.x, v.y, v.z});
+}
 
 Vec3 vec3_from_json(const JsonView& j) {
   if (j.size() != 3) j.fail("expected [x, y, z]");
@@ -50,10 +58,14 @@ std::vector<Action> actions_from_json(const JsonView& j) {
 }
 
 Json exchange_to_json(const Exchange& e) {
-  Json j = {{"role", e.role},         {"model", e.model},
-            {"prompt", e.prompt},     {"reply", e.reply},
-            {"latency_ms", e.latency_ms}, {"prompt_tokens", e.prompt_tokens},
-            {"completion_tokens", e.completion_tokens}, {"fallback", e.fallback}};
+  Json j = {{"role", e.role},
+            {"model", e.model},
+            {"prompt", e.prompt},
+            {"reply", e.reply},
+            {"latency_ms", e.latency_ms},
+            {"prompt_tokens", e.prompt_tokens},
+            {"completion_tokens", e.completion_tokens},
+            {"fallback", e.fallback}};
   if (!e.error.empty()) j["error"] = e.error;
   if (e.cached) j["cached"] = true;
   return j;
@@ -129,15 +141,20 @@ std::optional<StepProcess> parse_step_process(std::string_view name) {
 
 const char* hindrance_name(HindranceKind k) {
   switch (k) {
-    case HindranceKind::BlockedMove: return "blocked-move";
-    case HindranceKind::NoProgress: return "no-progress";
-    case HindranceKind::Oscillation: return "oscillation";
+    case HindranceKind::BlockedMove:
+      return "blocked-move";
+    case HindranceKind::NoProgress:
+      return "no-progress";
+    case HindranceKind::Oscillation:
+      return "oscillation";
   }
   return "?";
 }
 
 Json pose_to_json(const Pose& p) {
-  return {{"x", p.position.x}, {"z", p.position.z}, {"yaw_deg", p.yaw_deg},
+  return {{"x", p.position.x},
+          {"z", p.position.z},
+          {"yaw_deg", p.yaw_deg},
           {"horizon_deg", p.horizon_deg}};
 }
 
@@ -154,10 +171,14 @@ Result<Pose> pose_from_json(const JsonView& j) {
 }
 
 Json detection_to_json(const Detection& d) {
-  return {{"instance_id", d.instance_id},   {"category", d.category},
-          {"box", box_to_json(d.box)},      {"pixels", d.pixels},
-          {"center_m", vec3_to_json(d.box3d.center)}, {"size_m", vec3_to_json(d.box3d.size)},
-          {"yaw_deg", d.box3d.yaw_deg},     {"distance_m", d.distance_m},
+  return {{"instance_id", d.instance_id},
+          {"category", d.category},
+          {"box", box_to_json(d.box)},
+          {"pixels", d.pixels},
+          {"center_m", vec3_to_json(d.box3d.center)},
+          {"size_m", vec3_to_json(d.box3d.size)},
+          {"yaw_deg", d.box3d.yaw_deg},
+          {"distance_m", d.distance_m},
           {"bearing_deg", d.bearing_deg}};
 }
 
@@ -172,6 +193,16 @@ Json thought_to_json(const Thought& t) {
   if (t.kb_entry) j["kb_entry"] = *t.kb_entry;
   if (t.failed) j["failed"] = true;
   return j;
+}
+
+StepRecord record_of(const Observation& obs) {
+  StepRecord rec;
+  rec.step = obs.step;
+  rec.pose = obs.pose;
+  rec.frame = obs.frame;
+  rec.labels = obs.labels;
+  rec.last_action_success = obs.last_action_success;
+  return rec;
 }
 
 Json step_record_to_json(const StepRecord& r) {
@@ -220,13 +251,15 @@ Result<StepRecord> step_record_from_json(const JsonView& j) {
     r.pose = *pose;
     r.last_action_success = j["last_action_success"].boolean();
     JsonView dets = j["detections"];
-    for (size_t i = 0; i < dets.size(); ++i) r.detections.push_back(detection_from_json(dets.at(i)));
+    for (size_t i = 0; i < dets.size(); ++i)
+      r.detections.push_back(detection_from_json(dets.at(i)));
     r.attributes = strings_from_json(j["attributes"]);
     r.candidates = strings_from_json(j["candidates"]);
     JsonView matched = j["matched"];
     for (size_t i = 0; i < matched.size(); ++i) {
       JsonView m = matched.at(i);
-      r.matched.push_back({size_t(m["detection"].integer()), m["category"].str(), m["score"].number()});
+      r.matched.push_back(
+          {size_t(m["detection"].integer()), m["category"].str(), m["score"].number()});
     }
     r.match_explanation = j["match_explanation"].str();
     const std::string process = j["process"].str();
@@ -251,8 +284,8 @@ Result<StepRecord> step_record_from_json(const JsonView& j) {
       const std::string kind = (*h)["kind"].str();
       Hindrance hd;
       bool known = false;
-      for (HindranceKind k : {HindranceKind::BlockedMove, HindranceKind::NoProgress,
-                              HindranceKind::Oscillation})
+      for (HindranceKind k :
+           {HindranceKind::BlockedMove, HindranceKind::NoProgress, HindranceKind::Oscillation})
         if (kind == hindrance_name(k)) hd.kind = k, known = true;
       if (!known) (*h)["kind"].fail("unknown hindrance \"" + kind + "\"");
       hd.detail = (*h)["detail"].str();

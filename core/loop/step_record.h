@@ -40,16 +40,16 @@ struct StepTimings {
   double observe_ms = 0;   // render
   double perceive_ms = 0;  // detections + free space
   double match_ms = 0;
-  double decide_ms = 0;    // the reasoner (and the knowledge base)
-  double act_ms = 0;       // the environment's step
+  double decide_ms = 0;  // the reasoner (and the knowledge base)
+  double act_ms = 0;     // the environment's step
 };
 
 struct StepRecord {
   int step = 0;
-  Pose pose;                    // at observation `step`
+  Pose pose;  // at observation `step`
   bool last_action_success = true;
-  std::shared_ptr<const Frame> frame;   // not serialised into the trace; frames go to PNGs
-  std::vector<InstanceLabel> labels;    // the frame's ids (for overlays)
+  std::shared_ptr<const Frame> frame;  // not serialised into the trace; frames go to PNGs
+  std::vector<InstanceLabel> labels;   // the frame's ids (for overlays)
 
   std::vector<Detection> detections;    // O_a
   std::vector<std::string> attributes;  // P
@@ -58,11 +58,11 @@ struct StepRecord {
   std::string match_explanation;
 
   StepProcess process = StepProcess::None;
-  Thought thought;               // D, R, S and the exchanges of the role that ran
-  std::vector<Action> queue;     // S_q after this step (what remains of the plan)
-  bool obstacle_flag = false;    // X as the step saw it
-  std::optional<Hindrance> hindrance;  // set on Reflect steps
-  std::optional<Action> action;  // executed; nullopt when the episode had ended
+  Thought thought;                       // D, R, S and the exchanges of the role that ran
+  std::vector<Action> queue;             // S_q after this step (what remains of the plan)
+  bool obstacle_flag = false;            // X as the step saw it
+  std::optional<Hindrance> hindrance;    // set on Reflect steps
+  std::optional<Action> action;          // executed; nullopt when the episode had ended
   std::optional<PixelBox> selected_box;  // with Done
   bool action_success = true;
   std::string action_message;
@@ -73,6 +73,9 @@ struct StepRecord {
   std::string modality;               // what the agent used: "RGB-D + detections"
   StepTimings timings;
 };
+
+// The record of observation `obs` before anything is decided on it.
+StepRecord record_of(const Observation& obs);
 
 Json step_record_to_json(const StepRecord& r);
 // Reads a record back from a trace line (frame and labels are not in the trace).

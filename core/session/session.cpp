@@ -9,22 +9,32 @@ namespace cogddn::core {
 
 const char* command_kind_name(CommandKind k) {
   switch (k) {
-    case CommandKind::Reset: return "reset";
-    case CommandKind::StepAction: return "step-action";
-    case CommandKind::StepAgent: return "step-agent";
-    case CommandKind::Run: return "run";
-    case CommandKind::Pause: return "pause";
-    case CommandKind::Scrub: return "scrub";
+    case CommandKind::Reset:
+      return "reset";
+    case CommandKind::StepAction:
+      return "step-action";
+    case CommandKind::StepAgent:
+      return "step-agent";
+    case CommandKind::Run:
+      return "run";
+    case CommandKind::Pause:
+      return "pause";
+    case CommandKind::Scrub:
+      return "scrub";
   }
   return "?";
 }
 
 const char* run_state_name(RunState s) {
   switch (s) {
-    case RunState::Ready: return "ready";
-    case RunState::Running: return "running";
-    case RunState::Paused: return "paused";
-    case RunState::Finished: return "finished";
+    case RunState::Ready:
+      return "ready";
+    case RunState::Running:
+      return "running";
+    case RunState::Paused:
+      return "paused";
+    case RunState::Finished:
+      return "finished";
   }
   return "?";
 }
@@ -38,8 +48,9 @@ Session::Session(SessionParts parts)
       sink_(std::move(parts.experience_sink)) {
   if (!env_ || !agent_) throw std::invalid_argument("Session needs an environment and an agent");
   if (oracle_)
-    shortest_m_ = oracle_->geodesic_to_goal(spec_.start.position, spec_.goal_categories,
-                                            env_->agent_spec().success_distance_m)
+    shortest_m_ = oracle_
+                      ->geodesic_to_goal(spec_.start.position, spec_.goal_categories,
+                                         env_->agent_spec().success_distance_m)
                       .value_or(-1);
   start_episode();
   worker_ = std::thread([this] { worker(); });
@@ -150,12 +161,14 @@ void Session::start_episode() {
   records_.push_back(std::move(first));
 }
 
-bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> box, std::string& error) {
+bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> box,
+                        std::string& error) {
   int n;
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (state_ == RunState::Finished) {
-      error = called_done_ ? "the episode has ended with Done" : "the episode has reached its step limit";
+      error = called_done_ ? "the episode has ended with Done"
+                           : "the episode has reached its step limit";
       return false;
     }
     n = int(records_.size()) - 1;
@@ -163,11 +176,8 @@ bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> bo
   const Observation obs = current_;
   StepRecord rec;
   if (manual) {
+    rec = record_of(obs);
     rec.step = n;
-    rec.pose = obs.pose;
-    rec.frame = obs.frame;
-    rec.labels = obs.labels;
-    rec.last_action_success = obs.last_action_success;
     rec.process = StepProcess::Manual;
     rec.action = manual;
     rec.thought.decision = {*manual};
@@ -187,16 +197,20 @@ bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> bo
   rec.timings.observe_ms = current_observe_ms_;
   auto t0 = std::chrono::steady_clock::now();
   const ActResult r = env_->act(*rec.action);
-  rec.timings.act_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  rec.timings.act_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   rec.action_success = r.success;
   rec.action_message = r.message;
-  if (manual) agent_->observe_manual(obs, *manual, r);
-  else agent_->observe_result(rec, r);
+  if (manual)
+    agent_->observe_manual(obs, *manual, r);
+  else
+    agent_->observe_result(rec, r);
 
   StepRecord next;
   t0 = std::chrono::steady_clock::now();
   if (*rec.action != Action::Done) current_ = env_->observe();
-  current_observe_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  current_observe_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   next.step = n + 1;
   next.pose = current_.pose;
   next.frame = current_.frame;
@@ -218,7 +232,8 @@ void Session::finish_if_over() {
   bool ended = false;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (state_ != RunState::Finished && (called_done_ || int(records_.size()) - 1 >= spec_.max_steps)) {
+    if (state_ != RunState::Finished &&
+        (called_done_ || int(records_.size()) - 1 >= spec_.max_steps)) {
       state_ = RunState::Finished;
       ended = true;
     }
@@ -260,9 +275,10 @@ CommandResult Session::apply(const Command& c) {
     case CommandKind::StepAgent:
       if (!step_once(std::nullopt, std::nullopt, error)) {
         std::lock_guard<std::mutex> lock(mu_);
-        r.kind = records_.back().action || called_done_ || int(records_.size()) - 1 >= spec_.max_steps
-                     ? CommandResult::Kind::Finished
-                     : CommandResult::Kind::Failed;
+        r.kind =
+            records_.back().action || called_done_ || int(records_.size()) - 1 >= spec_.max_steps
+                ? CommandResult::Kind::Finished
+                : CommandResult::Kind::Failed;
         r.message = error;
       }
       break;
@@ -309,8 +325,9 @@ SessionStatus Session::status_locked() const {
   s.shortest_length_m = shortest_m_;
   s.last_error = last_error_;
   if (oracle_) {
-    const EpisodeEnd end = measure_end(*oracle_, spec_, records_.back().frame.get(), s.pose.position, called_done_,
-                                       selected_, path_m_, shortest_m_, env_->agent_spec().success_distance_m);
+    const EpisodeEnd end =
+        measure_end(*oracle_, spec_, records_.back().frame.get(), s.pose.position, called_done_,
+                    selected_, path_m_, shortest_m_, env_->agent_spec().success_distance_m);
     s.score = score_episode(end);
     s.nearest_goal_m = s.score.nearest_goal_m;
   }

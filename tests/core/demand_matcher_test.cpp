@@ -51,10 +51,13 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 bool in_any_training_file(const std::string& text) {
   std::string wanted;
   for (const std::string& w : tokenize(text)) wanted += w + " ";
-  for (const std::string& spec :
-       {test::asset("demands.json:seen"), test::asset("demands.json:unseen"),
-        test::shared_data("ddn/instruction_train_check.json"),
-        test::shared_data("ddn/instruction_val_check.json")}) {
+  std::vector<std::string> specs = {test::asset("demands.json:seen"),
+                                    test::asset("demands.json:unseen")};
+  if (test::has_shared_data()) {
+    specs.push_back(test::shared_data("ddn/instruction_train_check.json"));
+    specs.push_back(test::shared_data("ddn/instruction_val_check.json"));
+  }
+  for (const std::string& spec : specs) {
     auto set = InstructionSet::load(spec, table());
     EXPECT_TRUE(set.ok());
     if (!set) continue;
@@ -103,7 +106,9 @@ TEST(DemandMatcher, HeldOutPhrasingsFindTheRightCategory) {
 
 TEST(DemandMatcher, RefusesFlowersWithoutAVaseAndAcceptsWithOne) {
   const std::string demand = "I need something to hold my flowers";
-  for (const DemandMatcher* m : {&default_matcher(), &ddn_matcher()}) {
+  std::vector<const DemandMatcher*> matchers = {&default_matcher()};
+  if (test::has_shared_data()) matchers.push_back(&ddn_matcher());
+  for (const DemandMatcher* m : matchers) {
     const MatchResult refused = m->match(demand, {"Mug", "Sofa", "Book", "Laptop", "Cup"});
     EXPECT_TRUE(refused.matched.empty()) << refused.explanation;
     EXPECT_NE(refused.explanation.find("Nothing in view fits"), std::string::npos)
@@ -254,6 +259,7 @@ TEST(DemandMatcher, TrainingIsDeterministic) {
 
 // The headline figure: trained on DDN train, measured on DDN validation (never tuned on).
 TEST(DemandMatcher, DdnValidationSplitAccuracyAndRefusal) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto train = InstructionSet::load(test::shared_data("ddn/instruction_train_check.json"), table());
   auto val = InstructionSet::load(test::shared_data("ddn/instruction_val_check.json"), table());
   ASSERT_TRUE(train.ok() && val.ok());

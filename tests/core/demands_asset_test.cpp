@@ -66,6 +66,7 @@ TEST(DemandsAsset, EveryCategoryIsCoveredInBothParts) {
 }
 
 TEST(DemandsAsset, NoInstructionIsANearCopyOfADdnInstruction) {
+  COGDDN_NEEDS_SHARED_DATA();
   std::vector<std::pair<std::string, std::set<Gram>>> ddn;
   std::set<std::string> ddn_texts;
   for (const char* file : {"ddn/instruction_train_check.json", "ddn/instruction_val_check.json"}) {

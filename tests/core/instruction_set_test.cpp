@@ -105,6 +105,7 @@ TEST_F(InstructionSetFiles, SyntaxErrorAndMissingFileNameTheFile) {
 }
 
 TEST_F(InstructionSetFiles, DdnFileHasNoParts) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto set =
       InstructionSet::load(test::shared_data("ddn/instruction_val_check.json:seen"), table());
   ASSERT_FALSE(set.ok());
@@ -112,6 +113,7 @@ TEST_F(InstructionSetFiles, DdnFileHasNoParts) {
 }
 
 TEST(InstructionSet, ReadsTheDdnSplits) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto train = InstructionSet::load(test::shared_data("ddn/instruction_train_check.json"),
                                     CategoryTable::builtin());
   auto val = InstructionSet::load(test::shared_data("ddn/instruction_val_check.json"),

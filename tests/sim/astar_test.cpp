@@ -163,6 +163,7 @@ TEST(AStar, GoalCellsAreFreeAndWithinTheRadius) {
 }
 
 TEST(AStar, PathsInARealHouseAreValidAndNoShorterThanStraight) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_2.json");
   const Occupancy occ = Occupancy::build(h);
   const Vec2 from = h.agent_start()->position;

@@ -138,6 +138,7 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
 }
 
 TEST(EvalSampling, SceneSplitsExpandAndBadOnesSayWhy) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto range = expand_scene_split("gen:3-5");
   ASSERT_TRUE(range.ok());
   EXPECT_EQ(*range, (std::vector<std::string>{"gen:3", "gen:4", "gen:5"}));

@@ -430,6 +430,7 @@ TEST(Generator, AssetIdsNameTheirCategoryVariant) {
 // ---- realism ----------------------------------------------------------------------------
 
 TEST(Generator, CategoryFrequenciesCorrelateWithProcthorHouses) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto ref = load_reference_presence(test::shared_data("ddn/env/house_idx_obj_val.json"));
   ASSERT_TRUE(ref.ok()) << ref.error().message();
   CategoryPresence gen;
@@ -483,6 +484,7 @@ TEST(CategoryStats, ReferenceFileErrorsNameTheFileAndKey) {
   EXPECT_NE(r.error().message().find(bad), std::string::npos) << r.error().message();
   EXPECT_NE(r.error().message().find("1[0]"), std::string::npos) << r.error().message();
   EXPECT_FALSE(load_reference_presence((dir / "missing.json").string()).ok());
+  COGDDN_NEEDS_SHARED_DATA();
   auto real = load_reference_presence(test::shared_data("ddn/env/house_idx_obj_val.json"));
   ASSERT_TRUE(real.ok());
   EXPECT_EQ(real->houses(), 1000u);

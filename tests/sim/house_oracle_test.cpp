@@ -66,6 +66,7 @@ TEST(HouseOracle, DoorsAndWindowsAreGoalsAtTheirHoleCentres) {
 }
 
 TEST(HouseOracle, RealHouseDoorsResolveToTheirAssetCategories) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_2.json");
   const AssetResolver assets(core::CategoryTable::builtin(), test::procthor_asset_db());
   const HouseOracle oracle(h, Occupancy::build(h), {}, assets);
@@ -121,6 +122,7 @@ TEST(HouseOracle, ExpertPlanIsEmptyWhenNothingIsReachable) {
 }
 
 TEST(HouseOracle, RealHouseExpertWalksNoLessThanTheGeodesic) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_2.json");
   const AssetResolver assets(core::CategoryTable::builtin(), test::procthor_asset_db());
   const HouseOracle oracle(h, Occupancy::build(h), {}, assets);

@@ -100,6 +100,7 @@ TEST(LatticePlanner, ATallGoalHidesOthersButNotItself) {
 }
 
 TEST(LatticePlanner, PlansInARealHouseReplayExactly) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_6.json");
   const Occupancy occ = Occupancy::build(h);
   const core::AgentSpec agent;

@@ -191,6 +191,7 @@ TEST(Occupancy, SegmentFreeChecksEveryCellCrossed) {
 }
 
 TEST(Occupancy, EverySharedHouseWithAnAgentStartsItOnFreeFloor) {
+  COGDDN_NEEDS_SHARED_DATA();
   int checked = 0;
   for (const std::string& rel : test::shared_house_paths()) {
     const House h = test::load_shared_house(rel);
@@ -206,6 +207,7 @@ TEST(Occupancy, EverySharedHouseWithAnAgentStartsItOnFreeFloor) {
 }
 
 TEST(Occupancy, EveryRoomOfTheRealFourRoomHousesReachesEveryOther) {
+  COGDDN_NEEDS_SHARED_DATA();
   int checked = 0;
   for (const std::string& rel : test::shared_house_paths()) {
     const House h = test::load_shared_house(rel);

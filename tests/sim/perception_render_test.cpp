@@ -88,6 +88,7 @@ std::vector<core::Vec2> standing_spots(const House& house) {
 }
 
 TEST(PerceptionRender, OracleBoxesOfFullyVisibleObjectsMatchTheHousesBoxes) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto box_mesh = make_primitive("box", {1, 1, 1}, {0.6f, 0.5f, 0.4f});
   ASSERT_TRUE(box_mesh.ok()) << box_mesh.error().message();
   const Mesh mesh = std::move(box_mesh).value();

@@ -37,6 +37,7 @@ size_t count_objects(const Json& list) {
 }
 
 TEST(ProcthorIo, EverySharedHouseLoadsWithTheCountsItsFileHolds) {
+  COGDDN_NEEDS_SHARED_DATA();
   const auto files = shared_house_files();
   ASSERT_GE(files.size(), 15u);
   AssetResolver resolver(core::CategoryTable::builtin(), procthor_db());
@@ -57,6 +58,7 @@ TEST(ProcthorIo, EverySharedHouseLoadsWithTheCountsItsFileHolds) {
 }
 
 TEST(ProcthorIo, SavingALoadedHouseKeepsEveryField) {
+  COGDDN_NEEDS_SHARED_DATA();
   AssetResolver resolver(core::CategoryTable::builtin(), procthor_db());
   for (const std::string& f : shared_house_files()) {
     SCOPED_TRACE(f);
@@ -68,6 +70,7 @@ TEST(ProcthorIo, SavingALoadedHouseKeepsEveryField) {
 }
 
 TEST(ProcthorIo, AssetPrefixesNameTheSameTypeAsTheDatabase) {
+  COGDDN_NEEDS_SHARED_DATA();
   // Without --asset-db the type comes from the id; it must agree with ProcTHOR's table.
   auto raw = core::read_json_file(test::shared_data("procthor/databases/asset-database.json"));
   ASSERT_TRUE(raw.ok());
@@ -88,6 +91,7 @@ TEST(ProcthorIo, AssetPrefixesNameTheSameTypeAsTheDatabase) {
 }
 
 TEST(ProcthorIo, LoadsWithoutAnAssetDatabase) {
+  COGDDN_NEEDS_SHARED_DATA();
   auto house =
       load_house(test::shared_data("procthor/houses/zhiyuan-gao_procthor/houses_20/house_0.json"),
                  AssetResolver());
@@ -160,6 +164,7 @@ TEST(ProcthorIo, ErrorsNameTheFileAndTheJsonPath) {
 }
 
 TEST(ProcthorIo, ReadsCollectionsPlainAndGzipByIndex) {
+  COGDDN_NEEDS_SHARED_DATA();
   const std::string a =
       test::shared_data("procthor/houses/zhiyuan-gao_procthor/houses_20/house_0.json");
   const std::string b = test::shared_data("procthor/houses/zhiyuan-gao_procthor/house_100.json");

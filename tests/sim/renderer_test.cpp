@@ -239,6 +239,7 @@ TEST(Renderer, ThingsToTheRightAndAboveAppearToTheRightAndAtTheTop) {
 // [ids] ------------------------------------------------------------------------------------
 
 TEST(Renderer, EveryPixelOfAnObjectProjectsInsideThatObjectsBox) {
+  COGDDN_NEEDS_SHARED_DATA();
   for (const std::string& path : four_room_houses()) {
     SCOPED_TRACE(path);
     const House h = test::load_shared_house(path);
@@ -276,6 +277,7 @@ TEST(Renderer, EveryPixelOfAnObjectProjectsInsideThatObjectsBox) {
 }
 
 TEST(Renderer, LabelsNameTheIdsInTheFrame) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_0.json");
   auto r = make_renderer(h);
   const core::Pose pose = *h.agent_start();
@@ -318,6 +320,7 @@ TEST(Renderer, LabelsNameTheIdsInTheFrame) {
 // [determinism and culling] -----------------------------------------------------------------
 
 TEST(Renderer, SameHouseAndPoseRenderByteIdenticalFrames) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_2.json");
   auto first = make_renderer(h);
   auto second = make_renderer(h);
@@ -355,6 +358,7 @@ FrameDiff diff(const core::Frame& a, const core::Frame& b) {
 }
 
 TEST(Renderer, CullingNeverHidesAnythingVisible) {
+  COGDDN_NEEDS_SHARED_DATA();
   for (const std::string& path : four_room_houses()) {
     SCOPED_TRACE(path);
     const House h = test::load_shared_house(path);
@@ -375,6 +379,7 @@ TEST(Renderer, CullingNeverHidesAnythingVisible) {
 }
 
 TEST(Renderer, FromInsideEachRoomSeesItsOwnFaceOfEveryWall) {
+  COGDDN_NEEDS_SHARED_DATA();
   // Shared walls come once per side and exterior walls once more outside, all in one plane;
   // only the face turned to the camera may show.
   const House two = test::two_rooms_no_door();
@@ -526,6 +531,7 @@ class Xvfb {
 };
 
 TEST(Renderer, GlfwWindowDrawsTheSameImageAsOsMesa) {
+  COGDDN_NEEDS_SHARED_DATA();
   std::unique_ptr<Xvfb> server;
   if (!std::getenv("DISPLAY")) {
     server = std::make_unique<Xvfb>();

@@ -85,6 +85,7 @@ TEST(StartPoses, BadRequestsAreErrorsThatSayWhy) {
 }
 
 TEST(StartPoses, RealHousePosesAreFreeAndReachTheAgentStart) {
+  COGDDN_NEEDS_SHARED_DATA();
   const House h = test::load_shared_house("zhiyuan-gao_procthor/houses_20/house_2.json");
   const Occupancy occ = Occupancy::build(h);
   const auto poses = sample_start_poses(occ, 11, 50);

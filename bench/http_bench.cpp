@@ -94,7 +94,7 @@ std::unique_ptr<core::Session> in_process_session() {
   req.demand = "I am thirsty";
   req.max_steps = kMaxSteps;
   req.seed = 1;
-  auto prepared = factory()->prepare(req, core::KbSnapshot{});
+  auto prepared = factory()->prepare(req, sim::KbBinding::none());
   if (!prepared) throw std::runtime_error(prepared.error().message());
   return std::make_unique<core::Session>(std::move(prepared->parts));
 }

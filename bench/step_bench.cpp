@@ -90,7 +90,7 @@ void BM_Step(benchmark::State& state) {
   sim::World world;
   auto req = draw_episode(7, world);
   if (!req) return state.SkipWithError("no episode");
-  auto prepared = factory()->prepare_in(world, *req, core::KbSnapshot{});
+  auto prepared = factory()->prepare_in(world, *req, sim::KbBinding::none());
   if (!prepared) return state.SkipWithError(prepared.error().message().c_str());
   core::Environment& env = *prepared->parts.env;
   core::Agent& agent = *prepared->parts.agent;
@@ -119,7 +119,7 @@ void BM_Episodes(benchmark::State& state) {
       sim::World world;
       auto req = draw_episode(uint64_t(i), world);
       if (!req) continue;
-      auto prepared = factory()->prepare_in(world, *req, core::KbSnapshot{});
+      auto prepared = factory()->prepare_in(world, *req, sim::KbBinding::none());
       if (!prepared) continue;
       const auto out = core::run_episode(*prepared->parts.env, *prepared->parts.agent, *world.oracle,
                                          prepared->parts.spec, uint64_t(i));

@@ -1,6 +1,5 @@
 // cogddn run: one episode, printing the chain of thought step by step, into a run directory.
 #include <cstdio>
-#include <filesystem>
 
 #include "cli/agent_flags.h"
 #include "cli/commands.h"
@@ -10,7 +9,7 @@
 #include "core/reason/openai/usage.h"
 #include "core/session/run_writer.h"
 #include "sim/env/run_factory.h"
-#include "sim/render/topdown.h"
+#include "sim/env/run_recorder.h"
 
 namespace cogddn::cli {
 
@@ -105,28 +104,34 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
     req.start = core::Pose{{x, z}, core::wrap_yaw(yaw), horizon};
   }
 
-  const std::string dir = o.out.empty() ? core::new_run_dir("runs", o.demand) : o.out;
-  auto writer = core::RunWriter::create(dir);
-  if (!writer) throw CommandError{writer.error().message()};
-  req.frame_path_prefix = std::filesystem::absolute((*writer)->frame_prefix()).string();
-
-  std::unique_ptr<core::KbStore> store;
-  core::KbSnapshot snapshot;
-  if (!o.kb.empty()) {
-    auto s = core::KbStore::open(o.kb);
-    if (!s) throw CommandError{s.error().message()};
-    store = std::move(s).value();
-    auto snap = core::KbSnapshot::load(*store);
-    if (!snap) throw CommandError{snap.error().message()};
-    snapshot = std::move(snap).value();
-  }
-
   sim::RunFactorySpec fspec;
   fspec.asset_db = o.asset_db;
   fspec.mesh_models = !o.primitives;
   auto factory = sim::RunFactory::create(fspec);
   if (!factory) throw CommandError{factory.error().message()};
-  auto prepared = (*factory)->prepare(req, snapshot);
+  auto world = (*factory)->world(req.house);
+  if (!world) throw CommandError{world.error().message()};
+
+  const std::string dir = o.out.empty() ? core::new_run_dir("runs", o.demand) : o.out;
+  auto recorder = sim::RunRecorder::create(dir, world->house);
+  if (!recorder) throw CommandError{recorder.error().message()};
+  sim::RunRecorder& rec = **recorder;
+  req.frame_path_prefix = rec.frame_prefix();
+
+  // An interactive run reads the live store (core/kb/kb_reader.h) and stores its reflections.
+  sim::KbBinding kb;
+  std::string kb_error;
+  if (!o.kb.empty()) {
+    auto s = core::KbStore::open(o.kb);
+    if (!s) throw CommandError{s.error().message()};
+    std::shared_ptr<core::KbStore> store = std::move(s).value();
+    auto retriever = core::KbRetriever::open(*store);
+    if (!retriever) throw CommandError{retriever.error().message()};
+    kb = sim::KbBinding::live(store, std::move(retriever).value(), [&kb_error](const auto& ids) {
+      if (!ids) kb_error = ids.error().message();
+    });
+  }
+  auto prepared = (*factory)->prepare_in(*world, req, kb);
   if (!prepared) throw CommandError{prepared.error().message()};
   const core::EpisodeSpec spec = prepared->parts.spec;
 
@@ -136,45 +141,22 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
               spec.house.c_str(), spec.demand.c_str(), goals.c_str(),
               prepared->goals_inferred ? " (inferred by the matcher)" : "", core::to_string(spec.start).c_str(),
               core::agent_config_to_json(req.agent).dump().c_str());
+  if (auto st = rec.start(sim::run_header(spec, prepared->goals_inferred, req.agent)); !st)
+    throw CommandError{st.error().message()};
 
-  core::Json header = {{"episode",
-                        {{"house", spec.house},
-                         {"demand", spec.demand},
-                         {"goal_categories", spec.goal_categories},
-                         {"goals_inferred", prepared->goals_inferred},
-                         {"start", core::pose_to_json(spec.start)},
-                         {"max_steps", spec.max_steps}}},
-                       {"config", core::agent_config_to_json(req.agent)}};
-  if (auto st = (*writer)->write_header(header); !st) throw CommandError{st.error().message()};
-
-  core::RunWriter& w = **writer;
   auto env = std::move(prepared->parts.env);
   auto agent = std::move(prepared->parts.agent);
   std::string write_error;
   auto on_step = [&](const core::StepRecord& r) {
-    if (r.frame)
-      if (auto st = w.write_frame(r.step, *r.frame); !st && write_error.empty()) write_error = st.error().message();
-    if (auto st = w.write_step(r); !st && write_error.empty()) write_error = st.error().message();
+    if (auto st = rec.record(r); !st && write_error.empty()) write_error = st.error().message();
     if (!o.quiet) print_step(r);
     return write_error.empty();
   };
   const core::EpisodeOutcome out = core::run_episode(*env, *agent, *prepared->world.oracle, spec, req.seed, on_step);
   if (!write_error.empty()) throw CommandError{write_error};
+  if (kb.sink && !out.experiences.empty()) kb.sink(out.experiences);
+  if (!kb_error.empty()) throw CommandError{kb_error};
 
-  // The top-down map with the trajectory and the goal objects.
-  sim::TopdownOverlay overlay;
-  for (const core::StepRecord& r : out.records) overlay.trajectory.push_back(r.pose.position);
-  if (!out.records.empty()) overlay.agent = out.records.back().pose;
-  const sim::House& house = *prepared->world.house;
-  for (size_t i = 0; i < house.objects.size(); ++i)
-    for (const std::string& g : spec.goal_categories)
-      if (house.objects[i].category == g) overlay.goal_objects.push_back(i);
-  core::write_png(sim::render_topdown(house, overlay), dir + "/topdown.png");
-
-  if (store && !out.experiences.empty()) {
-    auto ids = store->insert_batch(out.experiences);
-    if (!ids) throw CommandError{ids.error().message()};
-  }
   const core::Json outcome = {{"outcome",
                                {{"steps", out.steps},
                                 {"nsr", out.score.navigation_success},
@@ -187,7 +169,7 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
                                 {"kb_written", out.experiences.size()},
                                 {"wall_ms", out.wall_ms},
                                 {"usage", core::usage_to_json(core::sum_usage(out))}}}};
-  (*writer)->finish(outcome);
+  if (auto st = rec.finish(spec.goal_categories, outcome); !st) throw CommandError{st.error().message()};
   std::printf("\n%s after %d steps: NSR %d, SSR %d, SPL %.3f (path %.2f m, shortest %.2f m)%s%s\n",
               out.score.navigation_success ? "SUCCESS" : "FAILED", out.steps, int(out.score.navigation_success),
               int(out.score.selection_success), out.score.spl, out.end.path_length_m, out.end.shortest_length_m,

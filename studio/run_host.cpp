@@ -1,10 +1,9 @@
 #include "studio/run_host.h"
 
-#include <chrono>
 #include <exception>
 #include <thread>
 
-#include "core/kb/snapshot.h"
+#include "core/common/clock.h"
 
 namespace cogddn::studio {
 
@@ -32,33 +31,22 @@ namespace {
 
 using LoadResult = core::Result<std::unique_ptr<LoadedRun>>;
 
-LoadResult build_run(const RunHostSpec& spec, const std::shared_ptr<ExperienceLog>& log,
-                     const RunSetup& setup) {
-  const auto t0 = std::chrono::steady_clock::now();
+LoadResult build_run(const RunHostSpec& spec, const std::shared_ptr<core::KbRetriever>& retriever,
+                     const std::shared_ptr<ExperienceLog>& log, const RunSetup& setup) {
+  const auto t0 = core::SteadyClock::now();
   auto request = run_request(setup);
   if (!request) return request.error();
 
-  core::KbSnapshot snapshot;
-  if (spec.kb && request->agent.kb_use != core::KbUse::None) {
-    auto loaded = core::KbSnapshot::load(*spec.kb);
-    if (!loaded) return loaded.error().as_error().within("knowledge base " + spec.kb->path());
-    snapshot = std::move(loaded).value();
-  }
-  const size_t kb_entries = snapshot.size();
-  auto prepared = spec.factory->prepare(*request, std::move(snapshot));
+  // An interactive run reads the live store: an edit in the KB editor shows in its next
+  // decision; reflections reach the file when the episode ends or is reset.
+  sim::KbBinding kb = sim::KbBinding::live(spec.kb, retriever, [log](const auto& ids) {
+    if (ids)
+      log->stored(ids->size());
+    else
+      log->failed(ids.error().message());
+  });
+  auto prepared = spec.factory->prepare(*request, kb);
   if (!prepared) return prepared.error();
-
-  if (spec.kb) {
-    // Reflections reach the shared file when the episode ends or is reset, as on the server.
-    std::shared_ptr<core::KbStore> kb = spec.kb;
-    prepared->parts.experience_sink = [kb, log](std::vector<core::KbEntry> entries) {
-      auto ids = kb->insert_batch(entries);
-      if (ids)
-        log->stored(ids->size());
-      else
-        log->failed(ids.error().message());
-    };
-  }
   if (spec.parts_hook) spec.parts_hook(prepared->parts);
 
   auto run = std::make_unique<LoadedRun>();
@@ -66,18 +54,11 @@ LoadResult build_run(const RunHostSpec& spec, const std::shared_ptr<ExperienceLo
   run->world = prepared->world;
   run->spec = prepared->parts.spec;
   run->goals_inferred = prepared->goals_inferred;
-  run->kb_entries = kb_entries;
-  const auto& objects = run->world.house->objects;
-  for (size_t i = 0; i < objects.size(); ++i)
-    for (const std::string& goal : run->spec.goal_categories)
-      if (objects[i].category == goal) {
-        run->goal_objects.push_back(i);
-        break;
-      }
+  run->kb_entries = retriever && request->agent.kb_use != core::KbUse::None ? retriever->size() : 0;
+  run->goal_objects = run->world.house->objects_of(run->spec.goal_categories);
   // The session renders its first observation here, on this helper thread.
   run->session = std::make_unique<core::Session>(std::move(prepared->parts));
-  run->load_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  run->load_ms = core::ms_since(t0);
   return LoadResult(std::move(run));
 }
 
@@ -90,7 +71,14 @@ void close_off_thread(std::unique_ptr<LoadedRun> run) {
 
 }  // namespace
 
-RunHost::RunHost(RunHostSpec spec) : spec_(std::move(spec)) {}
+RunHost::RunHost(RunHostSpec spec) : spec_(std::move(spec)) {
+  if (!spec_.kb) return;
+  auto retriever = core::KbRetriever::open(*spec_.kb);
+  if (retriever)
+    retriever_ = std::move(retriever).value();
+  else
+    error_ = "knowledge base " + spec_.kb->path() + ": " + retriever.error().message();
+}
 
 RunHost::~RunHost() {
   if (loading_.valid()) {
@@ -105,10 +93,11 @@ bool RunHost::load(const RunSetup& setup) {
   error_.clear();
   loading_ = std::async(
       std::launch::async,
-      [spec = spec_, log = experiences_, setup, old = std::move(run_)]() mutable -> LoadResult {
+      [spec = spec_, retriever = retriever_, log = experiences_, setup,
+       old = std::move(run_)]() mutable -> LoadResult {
         old.reset();  // the previous session and its GL context end on this thread
         try {
-          return build_run(spec, log, setup);
+          return build_run(spec, retriever, log, setup);
         } catch (const std::exception& e) {
           return core::Error{"run", std::string("could not be built: ") + e.what()};
         }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/kb/retrieval.h"
 #include "core/kb/store.h"
 #include "core/session/session.h"
 #include "sim/env/run_factory.h"
@@ -27,7 +28,7 @@ struct LoadedRun {
   core::EpisodeSpec spec;
   bool goals_inferred = false;  // no demand set lists the demand: goals are the matcher's guess
   std::vector<size_t> goal_objects;  // indices into world.house->objects
-  size_t kb_entries = 0;             // size of the snapshot the agent consults
+  size_t kb_entries = 0;             // entries of the live store when the run was built
   double load_ms = 0;
 };
 
@@ -51,8 +52,8 @@ class ExperienceLog {
 
 struct RunHostSpec {
   std::shared_ptr<sim::RunFactory> factory;
-  std::shared_ptr<core::KbStore>
-      kb;  // consulted through a snapshot and fed reflections; may be null
+  // Read live by the run's decisions and fed its reflections; may be null.
+  std::shared_ptr<core::KbStore> kb;
   PartsHook parts_hook;
 };
 
@@ -79,6 +80,7 @@ class RunHost {
 
  private:
   RunHostSpec spec_;
+  std::shared_ptr<core::KbRetriever> retriever_;  // over spec_.kb, shared by every run
   std::shared_ptr<ExperienceLog> experiences_ = std::make_shared<ExperienceLog>();
   std::unique_ptr<LoadedRun> run_;
   std::future<core::Result<std::unique_ptr<LoadedRun>>> loading_;

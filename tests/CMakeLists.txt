@@ -1,4 +1,6 @@
-# One GoogleTest binary per library; CTest runs each test case separately (gtest discovery).
+# One GoogleTest binary per library, linking that library (and what it builds on) only, so a
+# dependency pointing the wrong way (core -> sim) fails to build; CTest runs each test case
+# separately (gtest discovery).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -9,7 +11,9 @@ set(COGDDN_TEST_DEFINES
 function(cogddn_test_binary name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
   add_executable(${name} ${srcs})
-  target_link_libraries(${name} PRIVATE cogddn_sim cogddn_core cogddn_warnings GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE cogddn_warnings GTest::gtest_main GTest::gmock)
+  cogddn_precompile(${name})
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
   target_compile_definitions(${name} PRIVATE ${COGDDN_TEST_DEFINES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # GCC 12 misreports -Wmaybe-uninitialized inside std::regex's std::function members when
@@ -21,7 +25,10 @@ function(cogddn_test_binary name)
 endfunction()
 
 cogddn_test_binary(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# The fake model servers (httplib) and the crash test's raw SQLite reads are the tests' own.
+target_link_libraries(core_tests PRIVATE cogddn_core PkgConfig::HTTPLIB SQLite::SQLite3)
 cogddn_test_binary(sim_tests ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+target_link_libraries(sim_tests PRIVATE cogddn_sim)
 # The renderer test also draws through a GLFW window (under Xvfb) to compare with OSMesa.
 if(TARGET cogddn_sim_glfw)
   target_link_libraries(sim_tests PRIVATE cogddn_sim_glfw)
@@ -68,3 +75,10 @@ cogddn_test_binary(reliability_tests ${CMAKE_CURRENT_SOURCE_DIR}/reliability/*_t
 target_link_libraries(reliability_tests PRIVATE cogddn_web)
 target_compile_definitions(reliability_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>")
 add_dependencies(reliability_tests cogddn)
+
+# Behaviour pinned by golden files (tests/golden/README.md): the real cogddn and a Session.
+cogddn_test_binary(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/golden/*_test.cpp)
+target_link_libraries(golden_tests PRIVATE cogddn_sim)
+target_compile_definitions(golden_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>"
+                           COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(golden_tests cogddn)

@@ -67,16 +67,4 @@ core::Image detections_overlay(const core::Frame& frame, const core::StepRecord&
   return out;
 }
 
-core::Image topdown_at(const sim::House& house, const std::vector<core::Pose>& trajectory,
-                       const std::vector<std::string>& goal_categories) {
-  sim::TopdownOverlay overlay;
-  for (const core::Pose& p : trajectory) overlay.trajectory.push_back(p.position);
-  if (!trajectory.empty()) overlay.agent = trajectory.back();
-  for (size_t i = 0; i < house.objects.size(); ++i)
-    if (std::find(goal_categories.begin(), goal_categories.end(), house.objects[i].category) !=
-        goal_categories.end())
-      overlay.goal_objects.push_back(i);
-  return sim::render_topdown(house, overlay);
-}
-
 }  // namespace cogddn::web

@@ -17,9 +17,4 @@ namespace cogddn::web {
 core::Image detections_overlay(const core::Frame& frame, const core::StepRecord& record,
                                int scale = 2);
 
-// The house from above with the trajectory walked so far (poses 0..n), the agent at the
-// last pose and the goal categories' objects highlighted.
-core::Image topdown_at(const sim::House& house, const std::vector<core::Pose>& trajectory,
-                       const std::vector<std::string>& goal_categories);
-
 }  // namespace cogddn::web

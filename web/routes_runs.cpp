@@ -2,9 +2,11 @@
 // frames. Each route translates to one core::Session call (or a sim::RunFactory one).
 #include <future>
 
-#include "core/kb/snapshot.h"
+#include "core/common/clock.h"
 #include "core/loop/step_record.h"
+#include "sim/env/run_recorder.h"
 #include "sim/render/frame_images.h"
+#include "sim/render/topdown.h"
 #include "web/overlays.h"
 #include "web/request_io.h"
 #include "web/reserved_slot.h"
@@ -15,21 +17,12 @@ namespace cogddn::web {
 
 namespace {
 
-int64_t now_ms() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
+// The episode as run.json states it, with the house as the client named it.
 core::Json episode_json(const RunDescription& d) {
-  return {{"house", d.house},
-          {"house_source", d.episode.house},
-          {"demand", d.episode.demand},
-          {"goal_categories", d.episode.goal_categories},
-          {"goals_inferred", d.goals_inferred},
-          {"start", core::pose_to_json(d.episode.start)},
-          {"max_steps", d.episode.max_steps},
-          {"episode_id", d.episode.id}};
+  core::Json j = sim::episode_json(d.episode, d.goals_inferred);
+  j["house"] = d.house;
+  j["house_source"] = d.episode.house;
+  return j;
 }
 
 core::Json status_json(const LiveRun& run) {
@@ -174,31 +167,26 @@ Answer create_run(ServerContext& ctx, const Call& call) {
                                : ctx.factory->world(rb.request.house);
   if (!world) return from_error(world.error());
 
-  core::KbSnapshot snapshot;
-  if (ctx.retriever && rb.request.agent.kb_use != core::KbUse::None) {
-    auto snap = core::KbSnapshot::freeze(*ctx.retriever);
-    if (!snap) return from_kb_error(snap.error());
-    snapshot = std::move(snap).value();
-  }
   std::unique_ptr<RunLog> log;
   if (!ctx.spec.runs_dir.empty()) {
-    auto l = RunLog::open(ctx.spec.runs_dir, rb.name);
+    auto l = RunLog::open(ctx.spec.runs_dir, rb.name, world->house);
     if (!l) return internal_error(l.error().message());
     log = std::move(l).value();
     rb.request.frame_path_prefix = log->first_frame_prefix();
   }
   if (rb.request.episode_id.empty()) rb.request.episode_id = *id;
 
-  auto prepared = ctx.factory->prepare_in(*world, rb.request, std::move(snapshot));
+  // An interactive run reads the live store: a KB edit shows in its next decision.
+  sim::KbBinding kb = sim::KbBinding::live(ctx.kb, ctx.retriever, [](const auto& ids) {
+    if (!ids) std::fprintf(stderr, "cogddn serve: knowledge base: %s\n", ids.error().message().c_str());
+  });
+  if (RunLog* log_ptr = log.get(); log_ptr && kb.sink)
+    kb.sink = [log_ptr, store_entries = std::move(kb.sink)](std::vector<core::KbEntry> entries) {
+      log_ptr->rebase_frame_paths(entries);
+      store_entries(std::move(entries));
+    };
+  auto prepared = ctx.factory->prepare_in(*world, rb.request, kb);
   if (!prepared) return from_error(prepared.error());
-  RunLog* log_ptr = log.get();
-  prepared->parts.experience_sink = [store = ctx.kb.get(),
-                                     log_ptr](std::vector<core::KbEntry> entries) {
-    if (log_ptr) log_ptr->rebase_frame_paths(entries);
-    if (!store) return;
-    if (auto ids = store->insert_batch(entries); !ids)
-      std::fprintf(stderr, "cogddn serve: knowledge base: %s\n", ids.error().message().c_str());
-  };
 
   RunDescription d;
   d.id = *id;
@@ -207,7 +195,7 @@ Answer create_run(ServerContext& ctx, const Call& call) {
   d.episode = prepared->parts.spec;
   d.goals_inferred = prepared->goals_inferred;
   d.config = rb.request.agent;
-  d.created_ms = now_ms();
+  d.created_ms = core::unix_ms();
   if (log)
     log->set_header({{"id", d.id},
                      {"name", d.name},
@@ -325,8 +313,8 @@ Answer get_picture(ServerContext& ctx, const Call& call, Picture picture) {
   if (picture == Picture::Topdown) {
     std::vector<core::Pose> trajectory = s.trajectory();
     trajectory.resize(std::min(trajectory.size(), size_t(*n) + 1));
-    return Reply::png(core::encode_png(topdown_at(*(*run)->world().house, trajectory,
-                                                  (*run)->description().episode.goal_categories)));
+    return Reply::png(core::encode_png(sim::trajectory_topdown(
+        *(*run)->world().house, trajectory, (*run)->description().episode.goal_categories)));
   }
   const auto frame = s.frame(*n);
   if (!frame)

@@ -1,15 +1,14 @@
 #include "web/run_log.h"
 
 #include <cstdio>
-#include <filesystem>
 
 namespace cogddn::web {
 
-core::Result<std::unique_ptr<RunLog>> RunLog::open(const std::string& root,
-                                                   const std::string& slug) {
-  std::unique_ptr<RunLog> log(new RunLog(root, slug));
+core::Result<std::unique_ptr<RunLog>> RunLog::open(const std::string& root, const std::string& slug,
+                                                   std::shared_ptr<const sim::House> house) {
+  std::unique_ptr<RunLog> log(new RunLog(root, slug, std::move(house)));
   if (auto st = log->open_dir(); !st) return st.error();
-  log->first_prefix_ = std::filesystem::absolute(log->writer_->frame_prefix()).string();
+  log->first_prefix_ = log->writer_->frame_prefix();
   return log;
 }
 
@@ -33,11 +32,11 @@ void RunLog::fail(const std::string& message) {
 
 core::Status RunLog::open_dir() {
   writer_.reset();
-  auto w = core::RunWriter::create(core::new_run_dir(root_, slug_));
+  auto w = sim::RunRecorder::create(core::new_run_dir(root_, slug_), house_);
   if (!w) return w.error();
   writer_ = std::move(w).value();
   if (!header_.empty())
-    if (auto st = writer_->write_header(header_); !st) return st.error();
+    if (auto st = writer_->start(header_); !st) return st.error();
   std::lock_guard<std::mutex> lock(mu_);
   dir_ = writer_->dir();
   return core::Ok{};
@@ -46,12 +45,12 @@ core::Status RunLog::open_dir() {
 void RunLog::set_header(const core::Json& header) {
   header_ = header;
   if (writer_)
-    if (auto st = writer_->write_header(header_); !st) fail(st.error().message());
+    if (auto st = writer_->start(header_); !st) fail(st.error().message());
 }
 
 void RunLog::rebase_frame_paths(std::vector<core::KbEntry>& entries) const {
   if (!writer_) return;
-  const std::string now = std::filesystem::absolute(writer_->frame_prefix()).string();
+  const std::string now = writer_->frame_prefix();
   if (now == first_prefix_) return;
   for (core::KbEntry& e : entries)
     if (e.frame_path.rfind(first_prefix_, 0) == 0)
@@ -74,9 +73,7 @@ void RunLog::sync(const core::Session& session) {
   // Record n is complete once observation n + 1 exists, or when the episode is over.
   const int complete = over ? status.steps + 1 : status.steps;
   for (const core::StepRecord& r : session.records(next_, complete)) {
-    if (r.frame)
-      if (auto st = writer_->write_frame(r.step, *r.frame); !st) fail(st.error().message());
-    if (auto st = writer_->write_step(r); !st) fail(st.error().message());
+    if (auto st = writer_->record(r); !st) fail(st.error().message());
     next_ = r.step + 1;
   }
   if (over && next_ >= complete) {
@@ -91,7 +88,8 @@ void RunLog::sync(const core::Session& session) {
                                   {"shortest_length_m", status.shortest_length_m},
                                   {"nearest_goal_m", status.nearest_goal_m},
                                   {"error", status.last_error}}}};
-    if (auto st = writer_->finish(outcome); !st) fail(st.error().message());
+    if (auto st = writer_->finish(session.spec().goal_categories, outcome); !st)
+      fail(st.error().message());
   }
 }
 

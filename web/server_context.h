@@ -21,8 +21,8 @@ struct ServerContext {
   ServerSpec spec;
   ClientPaths paths;
   std::shared_ptr<sim::RunFactory> factory;
-  std::unique_ptr<core::KbStore> kb;             // null without --kb
-  std::unique_ptr<core::KbRetriever> retriever;  // over kb
+  std::shared_ptr<core::KbStore> kb;             // null without --kb
+  std::shared_ptr<core::KbRetriever> retriever;  // over kb; interactive runs read through it
   std::unique_ptr<RunRegistry> runs;
   std::unique_ptr<EvalRegistry> evals;
   std::string evals_dir;  // where evaluations write (runs/evals, or a temporary folder)

@@ -57,21 +57,19 @@ const std::vector<int>& weighed_features_of(KbProcess process) {
 // RetrievalIndex
 // ---------------------------------------------------------------------------------------
 
-bool RetrievalIndex::upsert(std::shared_ptr<const KbEntry> entry) {
-  const auto process = parse_kb_process(entry->situation.process);
+void RetrievalIndex::upsert(std::shared_ptr<const KbEntry> entry) {
+  const KbProcess process = entry->situation.process;
   erase(entry->id);
-  if (!process) return false;
-  Bucket& bucket = buckets_[int(*process)];
-  const SituationFeatures f = weighted_situation_features(entry->situation, *process);
+  Bucket& bucket = buckets_[int(process)];
+  const SituationFeatures f = weighted_situation_features(entry->situation, process);
   const size_t at = bucket.entries.size();
   for (int d = 0; d < kSituationFeatureDims; ++d) {
     std::vector<float>& column = bucket.columns[size_t(d)];
     if (at == column.size()) column.resize(column.size() + kScanBlock, 0.0f);
     column[at] = f[size_t(d)];
   }
-  slots_[entry->id] = Slot{int(*process), at};
+  slots_[entry->id] = Slot{int(process), at};
   bucket.entries.push_back(std::move(entry));
-  return true;
 }
 
 void RetrievalIndex::remove_slot(Slot slot) {
@@ -100,14 +98,14 @@ bool RetrievalIndex::erase(int64_t id) {
 }
 
 std::vector<KbMatch> RetrievalIndex::nearest(const Situation& query, int k) const {
-  const auto process = parse_kb_process(query.process);
-  if (!process || k <= 0) return {};
-  const Bucket& bucket = buckets_[size_t(*process)];
+  const KbProcess process = query.process;
+  if (k <= 0) return {};
+  const Bucket& bucket = buckets_[size_t(process)];
   const size_t n = bucket.entries.size();
   const size_t keep = std::min(size_t(k), n);
   if (keep == 0) return {};
-  const SituationFeatures q = weighted_situation_features(query, *process);
-  const std::vector<int>& features = weighed_features_of(*process);
+  const SituationFeatures q = weighted_situation_features(query, process);
+  const std::vector<int>& features = weighed_features_of(process);
 
   // The best `keep` so far, sorted by (squared distance, id); candidates enter by insertion.
   std::vector<float> best_d(keep, std::numeric_limits<float>::infinity());
@@ -186,6 +184,7 @@ KbStatus KbRetriever::refresh_locked() {
   if (!changes) return changes.error();
   for (int64_t id : changes->deleted) index_.erase(id);
   for (KbEntry& e : changes->upserted) index_.upsert(std::make_shared<const KbEntry>(std::move(e)));
+  if (!changes->deleted.empty() || !changes->upserted.empty()) ++revision_;
   seen_change_seq_ = changes->last_change_seq;
   seen_data_version_ = *version;
   seen_local_commits_ = local;
@@ -207,6 +206,11 @@ KbResult<RetrievalIndex> KbRetriever::copy_index() {
   std::lock_guard lock(mu_);
   if (auto s = refresh_locked(); !s) return s.error();
   return index_;
+}
+
+uint64_t KbRetriever::revision() const {
+  std::lock_guard lock(mu_);
+  return revision_;
 }
 
 size_t KbRetriever::size() const {

@@ -30,14 +30,12 @@ struct KbMatch {
 // entries are shared, not copied). Not synchronised: KbRetriever and KbSnapshot wrap it.
 class RetrievalIndex {
  public:
-  // Adds an entry or replaces the one with its id; false (and nothing stored) when its
-  // situation's process is not explore or exploit.
-  bool upsert(std::shared_ptr<const KbEntry> entry);
+  // Adds an entry or replaces the one with its id.
+  void upsert(std::shared_ptr<const KbEntry> entry);
   // Removes an id; false when it was not there.
   bool erase(int64_t id);
   // The k entries of the query's process nearest to it, nearest first, ties broken by the
-  // smaller id so the answer never depends on insertion order. Empty when k <= 0 or the
-  // query's process is unknown.
+  // smaller id so the answer never depends on insertion order. Empty when k <= 0.
   std::vector<KbMatch> nearest(const Situation& query, int k) const;
   std::shared_ptr<const KbEntry> find(int64_t id) const;
   size_t size() const { return slots_.size(); }
@@ -76,6 +74,8 @@ class KbRetriever {
   // Refreshes, then copies the index (KbSnapshot::freeze makes a snapshot of it).
   KbResult<RetrievalIndex> copy_index();
   size_t size() const;
+  // Counts the refreshes that changed the index: equal revisions, equal content.
+  uint64_t revision() const;
 
  private:
   explicit KbRetriever(KbStore& store) : store_(store) {}
@@ -87,6 +87,7 @@ class KbRetriever {
   int64_t seen_change_seq_ = 0;
   int64_t seen_data_version_ = -1;
   uint64_t seen_local_commits_ = 0;
+  uint64_t revision_ = 0;
 };
 
 }  // namespace cogddn::core

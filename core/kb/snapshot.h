@@ -59,6 +59,8 @@ class EpisodeKb {
   // The entries written so far, in order (their ids are the local ones).
   const std::vector<KbEntry>& written() const { return written_; }
   const KbSnapshot& snapshot() const { return snapshot_; }
+  // Reads the shared part from a newer snapshot (a live store moved on); own entries stay.
+  void set_snapshot(KbSnapshot snapshot) { snapshot_ = std::move(snapshot); }
 
  private:
   KbSnapshot snapshot_;

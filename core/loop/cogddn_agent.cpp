@@ -1,24 +1,15 @@
 #include "core/loop/cogddn_agent.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/clock.h"
 #include "core/common/rng.h"
 #include "core/loop/situation_builder.h"
 #include "core/perception/camera_frame.h"
 
 namespace cogddn::core {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-}  // namespace
 
 const char* memory_mode_name(MemoryMode m) {
   return m == MemoryMode::Map ? "map" : "short";
@@ -30,13 +21,13 @@ std::optional<MemoryMode> parse_memory_mode(std::string_view name) {
   return std::nullopt;
 }
 
-CogDdnAgent::CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, KbSnapshot kb,
+CogDdnAgent::CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, KbReader kb,
                          const CategoryTable& table)
     : spec_(std::move(spec)),
       reasoner_(std::move(reasoner)),
       perception_(spec_.perception, table),
       table_(&table),
-      kb_snapshot_(std::move(kb)),
+      kb_reader_(std::move(kb)),
       hindrance_(spec_.hindrance) {}
 
 std::string CogDdnAgent::modality() const {
@@ -47,7 +38,7 @@ std::string CogDdnAgent::modality() const {
 void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
   demand_ = demand;
   seed_ = episode_seed;
-  kb_ = std::make_unique<EpisodeKb>(kb_snapshot_);
+  kb_ = std::make_unique<EpisodeKb>(kb_reader_.now());
   memory_.clear();
   hindrance_.reset();
   map_.reset();
@@ -102,9 +93,11 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
   rec.memory_mode = memory_mode_name(spec_.memory);
   rec.modality = modality();
   rec.obstacle_flag = obstacle_flag_;
+  // An interactive run reads the live store: what was edited since shows in this decision.
+  if (kb_reader_.is_live() && spec_.kb_use != KbUse::None) kb_->set_snapshot(kb_reader_.now());
 
   // Perceive: O_a and the free floor, on every frame.
-  auto t0 = Clock::now();
+  auto t0 = SteadyClock::now();
   std::vector<Detection> dets = perception_.detect(obs, derive_seed(seed_, uint64_t(obs.step)));
   FreeSpaceProfile fs;
   if (obs.frame) fs = free_space_profile(*obs.frame, obs.pose.horizon_deg, spec_.camera_height_m);
@@ -118,163 +111,196 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
   const View view{obs, dets, fs};
 
   // Match: O_m (or the true categories in the oracle-matcher ablation).
-  t0 = Clock::now();
-  std::vector<Match> matched;
-  std::vector<std::string> candidates;
-  if (spec_.oracle_categories) {
-    const auto& cats = *spec_.oracle_categories;
-    for (size_t i = 0; i < dets.size(); ++i)
-      if (std::find(cats.begin(), cats.end(), dets[i].category) != cats.end())
-        matched.push_back({i, dets[i].category, 1.0});
-    candidates = cats;
-    rec.match_explanation = "oracle matcher: the episode's goal categories";
-  } else {
-    MatchOutput m = reasoner_->match({demand_, view});
-    if (m.failed) {  // the matcher's model failed and no fallback is configured: no action
-      rec.match_explanation = m.explanation;
-      rec.thought.failed = true;
-      rec.thought.description = m.explanation;
-      rec.thought.exchanges = std::move(m.exchanges);
-      rec.timings.match_ms = ms_since(t0);
-      return rec;
-    }
-    matched = std::move(m.matched);
-    candidates = std::move(m.candidates);
-    rec.attributes = std::move(m.attributes);
-    rec.match_explanation = std::move(m.explanation);
-    rec.thought.exchanges = std::move(m.exchanges);
-  }
-  rec.matched = matched;
-  rec.candidates = candidates;
+  t0 = SteadyClock::now();
+  std::optional<MatchStep> m = match(view, rec);
   rec.timings.match_ms = ms_since(t0);
-  const std::optional<TargetEstimate> target = track_target(obs, dets, matched);
+  if (!m) return rec;  // the matcher's model failed and no fallback is configured: no action
+  const std::optional<TargetEstimate> target = track_target(obs, dets, m->matched);
 
-  // Decide.
-  t0 = Clock::now();
+  // Decide: System II after a hindrance, the rest of a correction, or System I.
+  t0 = SteadyClock::now();
   std::vector<Exchange> match_exchanges = std::move(rec.thought.exchanges);
-  Thought thought;
-  std::optional<Action> action;
-  std::string process_kind = target ? "exploit" : "explore";
-  const std::vector<KbMatch> no_examples;
-
-  if (pending_hindrance_ && last_) {
-    // System II: reflect on the snapshot before the hindrance.
-    const Hindrance h = *pending_hindrance_;
-    pending_hindrance_.reset();
-    const View before{last_->obs, last_->detections, last_->free_space};
-    ReflectInput rin{demand_,       h,    before,  last_->thought, last_->process, last_->matched,
-                     last_->target, view, memory_, map()};
-    thought = reasoner_->reflect(rin);
-    rec.hindrance = h;
-    rec.process = StepProcess::Reflect;
-    hindrance_.acknowledge();
-    plan_.clear();
-    correction_.assign(thought.decision.begin(), thought.decision.end());
-    if (!thought.failed && !thought.decision.empty()) {
-      KbEntry e;
-      e.source = KbSource::Reflection;
-      e.demand = demand_;
-      e.situation = last_->situation;
-      if (const auto& t = last_->target)
-        e.target_position_m = Vec3{std::sin(deg_to_rad(t->bearing_deg)) * t->distance_m,
-                                   t->height_m - spec_.camera_height_m,
-                                   std::cos(deg_to_rad(t->bearing_deg)) * t->distance_m};
-      if (!spec_.frame_path_prefix.empty()) {
-        char name[32];
-        std::snprintf(name, sizeof name, "%04d.png", last_->step);
-        e.frame_path = spec_.frame_path_prefix + name;
-      }
-      e.description = thought.description;
-      e.reasoning = thought.reasoning;
-      e.decision = thought.decision;
-      e.tags = {"reflection", hindrance_name(h.kind), last_->process};
-      e.episode_id = spec_.episode_id;
-      e.step = last_->step;
-      if (auto id = kb_->add(std::move(e))) rec.kb_written.push_back(*id);
-    }
-    if (!correction_.empty()) action = correction_.front(), correction_.pop_front();
-  } else if (!correction_.empty() && !(target && last_ && last_->process == "explore")) {
-    // Finish the corrected plan S_n (an explore correction yields to a fresh match).
-    action = correction_.front();
-    correction_.pop_front();
-    rec.process = StepProcess::ReflectQueued;
-    thought.description = "Continuing the corrected plan.";
-    thought.reasoning = last_ ? last_->thought.reasoning : "";
-    thought.decision = {*action};
-    process_kind = last_ ? last_->process : process_kind;
-  } else if (target) {
-    // System I, exploit: one action toward O_m.
-    correction_.clear();
-    if (!plan_is_exploit_) plan_.clear();
-    if (!plan_.empty() && !obstacle_flag_ && target->in_view) {
-      action = plan_.front();
-      plan_.pop_front();
-      rec.process = StepProcess::ExploitQueued;
-      thought.description = "Continuing the approach sequence.";
-      thought.decision = {*action};
-    } else {
-      plan_.clear();
-      const Situation s = make_situation("exploit", fs, obs.pose, target, obstacle_flag_);
-      const std::vector<KbMatch> examples = kb_use_allows(spec_.kb_use, KbProcess::Exploit)
-                                                ? kb_->nearest(s, spec_.kb_neighbours)
-                                                : std::vector<KbMatch>{};
-      for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);
-      ExploitInput in{demand_, view,     matched,
-                      *target, memory_,  obstacle_flag_,
-                      map(),   examples, spec_.exploit_single_action};
-      thought = reasoner_->exploit(in);
-      rec.process = thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
-      if (!thought.decision.empty()) {
-        action = thought.decision.front();
-        plan_.assign(thought.decision.begin() + 1, thought.decision.end());
-        plan_is_exploit_ = true;
-      }
-    }
-  } else {
-    // System I, explore: pop S_q, or plan anew when it is empty or X is set.
-    if (plan_is_exploit_) plan_.clear(), plan_is_exploit_ = false;
-    if (!plan_.empty() && !obstacle_flag_) {
-      action = plan_.front();
-      plan_.pop_front();
-      rec.process = StepProcess::ExploreQueued;
-      thought.description =
-          "Nothing in view satisfies the demand; continuing the exploration plan.";
-      thought.reasoning = last_ ? last_->thought.reasoning : "";
-      thought.decision = {*action};
-    } else {
-      const Situation s = make_situation("explore", fs, obs.pose, std::nullopt, obstacle_flag_);
-      const std::vector<KbMatch> examples = kb_use_allows(spec_.kb_use, KbProcess::Explore)
-                                                ? kb_->nearest(s, spec_.kb_neighbours)
-                                                : std::vector<KbMatch>{};
-      for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);
-      ExploreInput in{demand_, view, memory_, obstacle_flag_, map(), examples, candidates};
-      thought = reasoner_->explore(in);
-      rec.process = StepProcess::Explore;
-      plan_.assign(thought.decision.begin(), thought.decision.end());
-      if (!plan_.empty()) action = plan_.front(), plan_.pop_front();
-    }
-  }
+  Decision d;
+  if (pending_hindrance_ && last_)
+    d = reflect(view, target.has_value(), rec);
+  else if (!correction_.empty() && !(target && last_ && last_->process == KbProcess::Explore))
+    d = continue_correction(target.has_value(), rec);
+  else if (target)
+    d = exploit(view, m->matched, *target, rec);
+  else
+    d = explore(view, m->candidates, rec);
   rec.timings.decide_ms = ms_since(t0);
 
-  if (thought.failed) action.reset();
-  rec.action = action;
-  if (action == Action::Done) rec.selected_box = thought.selected_box;
+  if (d.thought.failed) d.action.reset();
+  rec.action = d.action;
+  if (d.action == Action::Done) rec.selected_box = d.thought.selected_box;
   rec.queue.assign(correction_.empty() ? plan_.begin() : correction_.begin(),
                    correction_.empty() ? plan_.end() : correction_.end());
-  match_exchanges.insert(match_exchanges.end(), thought.exchanges.begin(), thought.exchanges.end());
-  thought.exchanges = std::move(match_exchanges);
-  rec.thought = thought;
+  match_exchanges.insert(match_exchanges.end(), d.thought.exchanges.begin(), d.thought.exchanges.end());
+  d.thought.exchanges = std::move(match_exchanges);
+  rec.thought = d.thought;
 
   // Keep the state for reflection, unless this step is itself following a correction.
   if (rec.process != StepProcess::ReflectQueued && rec.process != StepProcess::Reflect) {
     Snapshot snap{obs,          dets,
-                  fs,           thought,
-                  process_kind, matched,
-                  target,       make_situation(process_kind, fs, obs.pose, target, obstacle_flag_),
+                  fs,           d.thought,
+                  d.process,    m->matched,
+                  target,       make_situation(d.process, fs, obs.pose, target, obstacle_flag_),
                   obs.step};
     last_ = std::move(snap);
   }
   return rec;
+}
+
+std::optional<CogDdnAgent::MatchStep> CogDdnAgent::match(const View& view, StepRecord& rec) {
+  MatchStep out;
+  if (spec_.oracle_categories) {
+    const auto& cats = *spec_.oracle_categories;
+    for (size_t i = 0; i < view.detections.size(); ++i)
+      if (std::find(cats.begin(), cats.end(), view.detections[i].category) != cats.end())
+        out.matched.push_back({i, view.detections[i].category, 1.0});
+    out.candidates = cats;
+    rec.match_explanation = "oracle matcher: the episode's goal categories";
+  } else {
+    MatchOutput m = reasoner_->match({demand_, view});
+    if (m.failed) {
+      rec.match_explanation = m.explanation;
+      rec.thought.failed = true;
+      rec.thought.description = m.explanation;
+      rec.thought.exchanges = std::move(m.exchanges);
+      return std::nullopt;
+    }
+    out.matched = std::move(m.matched);
+    out.candidates = std::move(m.candidates);
+    rec.attributes = std::move(m.attributes);
+    rec.match_explanation = std::move(m.explanation);
+    rec.thought.exchanges = std::move(m.exchanges);
+  }
+  rec.matched = out.matched;
+  rec.candidates = out.candidates;
+  return out;
+}
+
+CogDdnAgent::Decision CogDdnAgent::reflect(const View& view, bool has_target, StepRecord& rec) {
+  // System II: reflect on the snapshot before the hindrance.
+  Decision d;
+  d.process = has_target ? KbProcess::Exploit : KbProcess::Explore;
+  const Hindrance h = *pending_hindrance_;
+  pending_hindrance_.reset();
+  const View before{last_->obs, last_->detections, last_->free_space};
+  ReflectInput rin{demand_,       h,    before,  last_->thought, last_->process, last_->matched,
+                   last_->target, view, memory_, map()};
+  d.thought = reasoner_->reflect(rin);
+  rec.hindrance = h;
+  rec.process = StepProcess::Reflect;
+  hindrance_.acknowledge();
+  plan_.clear();
+  correction_.assign(d.thought.decision.begin(), d.thought.decision.end());
+  if (!d.thought.failed && !d.thought.decision.empty())
+    if (auto id = kb_->add(reflection_entry(h, d.thought))) rec.kb_written.push_back(*id);
+  if (!correction_.empty()) d.action = correction_.front(), correction_.pop_front();
+  return d;
+}
+
+KbEntry CogDdnAgent::reflection_entry(const Hindrance& h, const Thought& corrected) const {
+  KbEntry e;
+  e.source = KbSource::Reflection;
+  e.demand = demand_;
+  e.situation = last_->situation;
+  if (const auto& t = last_->target)
+    e.target_position_m = Vec3{std::sin(deg_to_rad(t->bearing_deg)) * t->distance_m,
+                               t->height_m - spec_.camera_height_m,
+                               std::cos(deg_to_rad(t->bearing_deg)) * t->distance_m};
+  if (!spec_.frame_path_prefix.empty()) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.png", last_->step);
+    e.frame_path = spec_.frame_path_prefix + name;
+  }
+  e.description = corrected.description;
+  e.reasoning = corrected.reasoning;
+  e.decision = corrected.decision;
+  e.tags = {"reflection", hindrance_name(h.kind), std::string(kb_process_name(last_->process))};
+  e.episode_id = spec_.episode_id;
+  e.step = last_->step;
+  return e;
+}
+
+CogDdnAgent::Decision CogDdnAgent::continue_correction(bool has_target, StepRecord& rec) {
+  // Finish the corrected plan S_n (an explore correction yields to a fresh match).
+  Decision d;
+  d.action = correction_.front();
+  correction_.pop_front();
+  rec.process = StepProcess::ReflectQueued;
+  d.thought.description = "Continuing the corrected plan.";
+  d.thought.reasoning = last_ ? last_->thought.reasoning : "";
+  d.thought.decision = {*d.action};
+  d.process = last_ ? last_->process : (has_target ? KbProcess::Exploit : KbProcess::Explore);
+  return d;
+}
+
+CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<Match>& matched,
+                                           const TargetEstimate& target, StepRecord& rec) {
+  // System I, exploit: one action toward O_m.
+  Decision d;
+  d.process = KbProcess::Exploit;
+  correction_.clear();
+  if (!plan_is_exploit_) plan_.clear();
+  if (!plan_.empty() && !obstacle_flag_ && target.in_view) {
+    d.action = plan_.front();
+    plan_.pop_front();
+    rec.process = StepProcess::ExploitQueued;
+    d.thought.description = "Continuing the approach sequence.";
+    d.thought.decision = {*d.action};
+    return d;
+  }
+  plan_.clear();
+  const Situation s =
+      make_situation(KbProcess::Exploit, view.free_space, view.obs.pose, target, obstacle_flag_);
+  const std::vector<KbMatch> examples = consult_kb(KbProcess::Exploit, s, rec);
+  ExploitInput in{demand_, view,     matched,
+                  target,  memory_,  obstacle_flag_,
+                  map(),   examples, spec_.exploit_single_action};
+  d.thought = reasoner_->exploit(in);
+  rec.process = d.thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
+  if (!d.thought.decision.empty()) {
+    d.action = d.thought.decision.front();
+    plan_.assign(d.thought.decision.begin() + 1, d.thought.decision.end());
+    plan_is_exploit_ = true;
+  }
+  return d;
+}
+
+CogDdnAgent::Decision CogDdnAgent::explore(const View& view, const std::vector<std::string>& candidates,
+                                           StepRecord& rec) {
+  // System I, explore: pop S_q, or plan anew when it is empty or X is set.
+  Decision d;
+  d.process = KbProcess::Explore;
+  if (plan_is_exploit_) plan_.clear(), plan_is_exploit_ = false;
+  if (!plan_.empty() && !obstacle_flag_) {
+    d.action = plan_.front();
+    plan_.pop_front();
+    rec.process = StepProcess::ExploreQueued;
+    d.thought.description = "Nothing in view satisfies the demand; continuing the exploration plan.";
+    d.thought.reasoning = last_ ? last_->thought.reasoning : "";
+    d.thought.decision = {*d.action};
+    return d;
+  }
+  const Situation s = make_situation(KbProcess::Explore, view.free_space, view.obs.pose,
+                                     std::nullopt, obstacle_flag_);
+  const std::vector<KbMatch> examples = consult_kb(KbProcess::Explore, s, rec);
+  ExploreInput in{demand_, view, memory_, obstacle_flag_, map(), examples, candidates};
+  d.thought = reasoner_->explore(in);
+  rec.process = StepProcess::Explore;
+  plan_.assign(d.thought.decision.begin(), d.thought.decision.end());
+  if (!plan_.empty()) d.action = plan_.front(), plan_.pop_front();
+  return d;
+}
+
+std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const {
+  if (!kb_use_allows(spec_.kb_use, process)) return {};
+  std::vector<KbMatch> examples = kb_->nearest(s, spec_.kb_neighbours);
+  for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);
+  return examples;
 }
 
 void CogDdnAgent::remember_outcome(Action action, bool success, const Pose& pose_after) {
@@ -310,7 +336,7 @@ void CogDdnAgent::observe_manual(const Observation&, Action action, const ActRes
 std::vector<KbEntry> CogDdnAgent::take_experiences() {
   if (!kb_) return {};
   std::vector<KbEntry> out = kb_->written();
-  kb_ = std::make_unique<EpisodeKb>(kb_snapshot_);
+  kb_ = std::make_unique<EpisodeKb>(kb_reader_.now());
   return out;
 }
 

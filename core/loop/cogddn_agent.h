@@ -16,7 +16,7 @@
 
 #include "core/catalog/category_table.h"
 #include "core/kb/kb_use.h"
-#include "core/kb/snapshot.h"
+#include "core/kb/kb_reader.h"
 #include "core/loop/agent.h"
 #include "core/loop/exploration_map.h"
 #include "core/loop/hindrance.h"
@@ -49,7 +49,8 @@ struct CogDdnSpec {
 
 class CogDdnAgent : public Agent {
  public:
-  CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, KbSnapshot kb,
+  // `kb`: a frozen snapshot (evaluations) or the live store (interactive runs).
+  CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, KbReader kb,
               const CategoryTable& table = CategoryTable::builtin());
 
   std::string name() const override { return "cogddn"; }
@@ -78,13 +79,36 @@ class CogDdnAgent : public Agent {
     std::vector<Detection> detections;
     FreeSpaceProfile free_space;
     Thought thought;
-    std::string process;  // "explore" or "exploit"
+    KbProcess process = KbProcess::Explore;
     std::vector<Match> matched;
     std::optional<TargetEstimate> target;
     Situation situation;
     int step = 0;
   };
 
+  // What matching produced: O_m and the candidate categories T.
+  struct MatchStep {
+    std::vector<Match> matched;
+    std::vector<std::string> candidates;
+  };
+  // What one of the decision paths chose.
+  struct Decision {
+    Thought thought;
+    std::optional<Action> action;
+    KbProcess process = KbProcess::Explore;  // the kind reflection later reasons about
+  };
+
+  // nullopt when the matcher's model failed (the record says why).
+  std::optional<MatchStep> match(const View& view, StepRecord& rec);
+  Decision reflect(const View& view, bool has_target, StepRecord& rec);
+  Decision continue_correction(bool has_target, StepRecord& rec);
+  Decision exploit(const View& view, const std::vector<Match>& matched, const TargetEstimate& target,
+                   StepRecord& rec);
+  Decision explore(const View& view, const std::vector<std::string>& candidates, StepRecord& rec);
+  // The nearest experiences for `process` when --kb-use allows it, noted in the record.
+  std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
+  // The corrected experience reflection stores for the snapshot before hindrance `h`.
+  KbEntry reflection_entry(const Hindrance& h, const Thought& corrected) const;
   std::optional<TargetEstimate> track_target(const Observation& obs, const std::vector<Detection>& dets,
                                              const std::vector<Match>& matched);
   void remember_outcome(Action action, bool success, const Pose& pose_after);
@@ -93,7 +117,7 @@ class CogDdnAgent : public Agent {
   std::shared_ptr<Reasoner> reasoner_;
   Perception perception_;
   const CategoryTable* table_;
-  KbSnapshot kb_snapshot_;
+  KbReader kb_reader_;
 
   // per episode
   std::string demand_;

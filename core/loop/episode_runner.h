@@ -1,5 +1,6 @@
-// Runs one episode to Done or the step limit, yielding a StepRecord per step, and scores it
-// with the Oracle (only the scoring sees it; the agent never does).
+// Runs one episode to Done or the step limit through the one step loop (EpisodeStepper),
+// yielding a StepRecord per step, and scores it with the Oracle (only the scoring sees it;
+// the agent never does).
 #pragma once
 
 #include <functional>
@@ -11,6 +12,7 @@
 #include "core/eval/episode.h"
 #include "core/eval/metrics.h"
 #include "core/loop/agent.h"
+#include "core/loop/episode_stepper.h"
 
 namespace cogddn::core {
 
@@ -33,11 +35,6 @@ struct EpisodeOutcome {
 // Called after every step with the record (its action executed), and once with the last
 // record when the agent could decide no action (a failed model call); return false to stop.
 using StepCallback = std::function<bool(const StepRecord&)>;
-
-// The metrics' view of the current state: goal objects with their pixels in `frame`.
-EpisodeEnd measure_end(const Oracle& oracle, const EpisodeSpec& spec, const Frame* frame, Vec2 position,
-                       bool called_done, std::optional<PixelBox> selected_box, double path_length_m,
-                       double shortest_length_m, double success_distance_m);
 
 // Runs `spec` in `env` with `agent` (reset here). The oracle scores it at the end.
 EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle, const EpisodeSpec& spec,

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/env/oracle.h"
-#include "core/kb/snapshot.h"
+#include "core/kb/kb_reader.h"
 #include "core/loop/agent.h"
 #include "core/match/demand_matcher.h"
 #include "core/runtime/agent_config.h"
@@ -22,7 +22,7 @@ struct AgentContext {
   std::string demand;
   std::vector<std::string> goal_categories;  // only the oracle agent and matcher read these
   std::shared_ptr<const Oracle> oracle;      // only the oracle agent gets it
-  KbSnapshot kb;
+  KbReader kb;  // a frozen snapshot (evaluations) or the live store (interactive runs)
   std::string episode_id;
   std::string frame_path_prefix;  // where reflection entries' frames will be
   double camera_height_m = 1.576;

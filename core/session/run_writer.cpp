@@ -2,10 +2,10 @@
 
 #include <cctype>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 
+#include "core/common/clock.h"
 #include "core/common/image.h"
 #include "core/common/utf8.h"
 
@@ -95,11 +95,7 @@ Result<RunOnDisk> read_run(const std::string& dir) {
 }
 
 std::string new_run_dir(const std::string& root, const std::string& slug) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H-%M-%S", &tm);
+  const std::string stamp = utc_text(unix_ms(), "%Y-%m-%dT%H-%M-%S");
   std::string clean;
   for (char c : slug)
     clean += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';

@@ -1,11 +1,18 @@
 #include "core/session/session.h"
 
 #include <algorithm>
-#include <chrono>
-
-#include "core/loop/episode_runner.h"
 
 namespace cogddn::core {
+
+namespace {
+
+template <class T>
+T& checked(const std::unique_ptr<T>& p) {
+  if (!p) throw std::invalid_argument("Session needs an environment and an agent");
+  return *p;
+}
+
+}  // namespace
 
 const char* command_kind_name(CommandKind k) {
   switch (k) {
@@ -44,9 +51,8 @@ Session::Session(SessionParts parts)
       agent_(std::move(parts.agent)),
       oracle_(std::move(parts.oracle)),
       spec_(std::move(parts.spec)),
-      seed_(parts.seed),
-      sink_(std::move(parts.experience_sink)) {
-  if (!env_ || !agent_) throw std::invalid_argument("Session needs an environment and an agent");
+      sink_(std::move(parts.experience_sink)),
+      stepper_(checked(env_), checked(agent_), spec_, parts.seed) {
   if (oracle_)
     shortest_m_ = oracle_
                       ->geodesic_to_goal(spec_.start.position, spec_.goal_categories,
@@ -57,7 +63,11 @@ Session::Session(SessionParts parts)
 }
 
 Session::~Session() {
-  stop_ = true;
+  {
+    // Under the queue's lock: a worker between its check and its wait would miss the wakeup.
+    std::lock_guard<std::mutex> lock(queue_mu_);
+    stop_ = true;
+  }
   pause_ = true;
   queue_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
@@ -142,98 +152,52 @@ void Session::worker() {
 }
 
 void Session::start_episode() {
-  env_->reset(spec_.start);
-  agent_->reset(spec_.demand, seed_);
+  stepper_.reset();
   std::lock_guard<std::mutex> lock(mu_);
   records_.clear();
   state_ = RunState::Ready;
-  called_done_ = false;
-  path_m_ = 0;
-  selected_.reset();
+  progress_ = stepper_.progress();
   last_error_.clear();
   pause_ = false;
-  StepRecord first;
-  current_ = env_->observe();
-  first.step = 0;
-  first.pose = current_.pose;
-  first.frame = current_.frame;
-  first.labels = current_.labels;
-  records_.push_back(std::move(first));
+  records_.push_back(record_of(stepper_.current()));
 }
 
-bool Session::step_once(std::optional<Action> manual, std::optional<PixelBox> box,
-                        std::string& error) {
+StepResult Session::step_once(const StepChoice& choice) {
   int n;
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (state_ == RunState::Finished) {
-      error = called_done_ ? "the episode has ended with Done"
-                           : "the episode has reached its step limit";
-      return false;
+      StepResult over;
+      over.kind = progress_.agent_failed ? StepResult::Kind::NoAction : StepResult::Kind::Over;
+      over.error = progress_.called_done ? "the episode has ended with Done"
+                                         : "the episode has reached its step limit";
+      return over;
     }
     n = int(records_.size()) - 1;
   }
-  const Observation obs = current_;
-  StepRecord rec;
-  if (manual) {
-    rec = record_of(obs);
-    rec.step = n;
-    rec.process = StepProcess::Manual;
-    rec.action = manual;
-    rec.thought.decision = {*manual};
-    rec.thought.reasoning = "Chosen by hand.";
-    if (*manual == Action::Done) rec.selected_box = box;
-  } else {
-    rec = agent_->decide(obs);
-    if (!rec.action) {
-      error = "the agent could not decide: " +
-              (rec.thought.reasoning.empty() ? rec.thought.description : rec.thought.reasoning);
-      std::lock_guard<std::mutex> lock(mu_);
-      records_[size_t(n)] = std::move(rec);
-      state_ = RunState::Finished;
-      return false;
-    }
-  }
-  rec.timings.observe_ms = current_observe_ms_;
-  auto t0 = std::chrono::steady_clock::now();
-  const ActResult r = env_->act(*rec.action);
-  rec.timings.act_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  rec.action_success = r.success;
-  rec.action_message = r.message;
-  if (manual)
-    agent_->observe_manual(obs, *manual, r);
-  else
-    agent_->observe_result(rec, r);
-
-  StepRecord next;
-  t0 = std::chrono::steady_clock::now();
-  if (*rec.action != Action::Done) current_ = env_->observe();
-  current_observe_ms_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  next.step = n + 1;
-  next.pose = current_.pose;
-  next.frame = current_.frame;
-  next.labels = current_.labels;
-  next.last_action_success = current_.last_action_success;
+  StepResult r = stepper_.step(choice);
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (*rec.action == Action::MoveAhead && r.success) path_m_ += env_->agent_spec().move_step_m;
-    if (*rec.action == Action::Done) called_done_ = true, selected_ = rec.selected_box;
-    records_[size_t(n)] = std::move(rec);
-    records_.push_back(std::move(next));
+    progress_ = stepper_.progress();
+    if (r.kind == StepResult::Kind::NoAction) {
+      records_[size_t(n)] = std::move(r.record);
+      state_ = RunState::Finished;
+      return r;
+    }
+    records_[size_t(n)] = std::move(r.record);
+    records_.push_back(record_of(stepper_.current()));
   }
+  r.record = {};
   finish_if_over();
   notify({SessionEvent::Kind::Step, n});
-  return true;
+  return r;
 }
 
 void Session::finish_if_over() {
   bool ended = false;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (state_ != RunState::Finished &&
-        (called_done_ || int(records_.size()) - 1 >= spec_.max_steps)) {
+    if (state_ != RunState::Finished && stepper_.over()) {
       state_ = RunState::Finished;
       ended = true;
     }
@@ -249,10 +213,14 @@ void Session::finish_if_over() {
 
 CommandResult Session::apply(const Command& c) {
   CommandResult r;
-  std::string error;
   auto done_steps = [&](int before) {
     std::lock_guard<std::mutex> lock(mu_);
     for (int i = before; i + 1 < int(records_.size()); ++i) r.steps.push_back(i);
+  };
+  auto fail = [&](const StepResult& step) {
+    r.kind = step.kind == StepResult::Kind::NoAction ? CommandResult::Kind::Failed
+                                                     : CommandResult::Kind::Finished;
+    r.message = step.error;
   };
   const int before = record_count() - 1;
   switch (c.kind) {
@@ -267,20 +235,13 @@ CommandResult Session::apply(const Command& c) {
       if (!c.action) {
         r.kind = CommandResult::Kind::Invalid;
         r.message = "a manual step needs an action (" + action_list() + ")";
-      } else if (!step_once(c.action, c.selected_box, error)) {
+      } else if (const StepResult step = step_once({c.action, c.selected_box}); !step.acted()) {
         r.kind = CommandResult::Kind::Finished;
-        r.message = error;
+        r.message = step.error;
       }
       break;
     case CommandKind::StepAgent:
-      if (!step_once(std::nullopt, std::nullopt, error)) {
-        std::lock_guard<std::mutex> lock(mu_);
-        r.kind =
-            records_.back().action || called_done_ || int(records_.size()) - 1 >= spec_.max_steps
-                ? CommandResult::Kind::Finished
-                : CommandResult::Kind::Failed;
-        r.message = error;
-      }
+      if (const StepResult step = step_once({}); !step.acted()) fail(step);
       break;
     case CommandKind::Run: {
       pause_ = false;
@@ -289,8 +250,13 @@ CommandResult Session::apply(const Command& c) {
         if (state_ != RunState::Finished) state_ = RunState::Running;
       }
       int taken = 0;
+      std::string error;
       while (!pause_ && !stop_ && (c.max_steps <= 0 || taken < c.max_steps)) {
-        if (!step_once(std::nullopt, std::nullopt, error)) break;
+        const StepResult step = step_once({});
+        if (!step.acted()) {
+          error = step.error;
+          break;
+        }
         ++taken;
       }
       std::lock_guard<std::mutex> lock(mu_);
@@ -320,14 +286,14 @@ SessionStatus Session::status_locked() const {
   s.busy = busy_;
   s.steps = int(records_.size()) - 1;
   s.pose = records_.back().pose;
-  s.called_done = called_done_;
-  s.path_length_m = path_m_;
+  s.called_done = progress_.called_done;
+  s.path_length_m = progress_.path_length_m;
   s.shortest_length_m = shortest_m_;
   s.last_error = last_error_;
   if (oracle_) {
     const EpisodeEnd end =
-        measure_end(*oracle_, spec_, records_.back().frame.get(), s.pose.position, called_done_,
-                    selected_, path_m_, shortest_m_, env_->agent_spec().success_distance_m);
+        measure_end(*oracle_, spec_, records_.back().frame.get(), s.pose.position, progress_,
+                    shortest_m_, env_->agent_spec().success_distance_m);
     s.score = score_episode(end);
     s.nearest_goal_m = s.score.nearest_goal_m;
   }

@@ -21,6 +21,7 @@
 #include "core/eval/episode.h"
 #include "core/eval/metrics.h"
 #include "core/loop/agent.h"
+#include "core/loop/episode_stepper.h"
 #include "core/loop/step_record.h"
 #include "core/session/command.h"
 
@@ -94,28 +95,24 @@ class Session {
   void worker();
   CommandResult apply(const Command& c);
   void start_episode();   // reset env and agent, record observation 0
-  bool step_once(std::optional<Action> manual, std::optional<PixelBox> box, std::string& error);
+  StepResult step_once(const StepChoice& choice);
   void finish_if_over();
   SessionStatus status_locked() const;
   void notify(SessionEvent e);
 
   std::unique_ptr<Environment> env_;
-  Observation current_;  // the latest observation (worker thread only)
-  double current_observe_ms_ = 0;
   std::unique_ptr<Agent> agent_;
   std::shared_ptr<const Oracle> oracle_;
   const EpisodeSpec spec_;
-  const uint64_t seed_;
   std::function<void(std::vector<KbEntry>)> sink_;
+  EpisodeStepper stepper_;  // worker thread only
 
   mutable std::mutex mu_;  // guards everything below
   std::vector<StepRecord> records_;
   RunState state_ = RunState::Ready;
   bool busy_ = false;
-  bool called_done_ = false;
-  double path_m_ = 0;
+  EpisodeProgress progress_;  // the stepper's, as of the last completed step
   double shortest_m_ = -1;
-  std::optional<PixelBox> selected_;
   std::string last_error_;
   std::function<void(const SessionEvent&)> listener_;
 

@@ -41,14 +41,14 @@ core::Result<World> RunFactory::world_from_json(const core::Json& house, const s
   return make_world(std::move(h).value(), assets_);
 }
 
-core::Result<PreparedRun> RunFactory::prepare(const RunRequest& request, core::KbSnapshot kb) {
+core::Result<PreparedRun> RunFactory::prepare(const RunRequest& request, const KbBinding& kb) {
   auto w = world(request.house);
   if (!w) return w.error();
-  return prepare_in(*w, request, std::move(kb));
+  return prepare_in(*w, request, kb);
 }
 
 core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRequest& request,
-                                                 core::KbSnapshot kb) {
+                                                 const KbBinding& kb) {
   if (request.demand.empty()) return core::Error{"demand", "must not be empty"};
   if (request.max_steps < 1 || request.max_steps > 10000)
     return core::Error{"max_steps", "must be between 1 and 10000"};
@@ -88,7 +88,7 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
   ctx.demand = spec.demand;
   ctx.goal_categories = spec.goal_categories;
   ctx.oracle = world.oracle;
-  ctx.kb = std::move(kb);
+  if (request.agent.kb_use != core::KbUse::None) ctx.kb = kb.reader;
   ctx.episode_id = spec.id;
   ctx.frame_path_prefix = request.frame_path_prefix;
   ctx.camera_height_m = spec_.camera.camera_height_m;
@@ -100,6 +100,7 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
   out.parts.oracle = world.oracle;
   out.parts.spec = std::move(spec);
   out.parts.seed = request.seed;
+  out.parts.experience_sink = kb.sink;
   return out;
 }
 

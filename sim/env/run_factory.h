@@ -1,6 +1,8 @@
-// Assembles runs: a house reference, a demand and an agent configuration become the parts
-// of a core::Session (environment, agent, oracle). The CLI, the HTTP server and the studio
-// all build their runs here, so a run means the same thing everywhere.
+// Assembles runs: a house reference, a demand, an agent configuration and a knowledge-base
+// binding become the parts of a core::Session (environment, agent, oracle, where
+// reflections go). `cogddn run`, `eval --replay`, the HTTP server and the studio all build
+// their runs here (and write their run directories with sim::RunRecorder), so a run means
+// the same thing everywhere.
 #pragma once
 
 #include <list>
@@ -10,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kb/snapshot.h"
+#include "sim/env/kb_binding.h"
 #include "core/runtime/agent_config.h"
 #include "core/session/session.h"
 #include "sim/env/world.h"
@@ -47,13 +49,15 @@ class RunFactory {
  public:
   static core::Result<std::shared_ptr<RunFactory>> create(const RunFactorySpec& spec);
 
-  // Everything a Session needs; errors say what was wrong with the request.
-  core::Result<PreparedRun> prepare(const RunRequest& request, core::KbSnapshot kb);
+  // Everything a Session needs; errors say what was wrong with the request. The agent reads
+  // the binding's knowledge base (none with --kb-use none) and the session hands the
+  // episode's reflections to its sink.
+  core::Result<PreparedRun> prepare(const RunRequest& request, const KbBinding& kb);
   // The world of a house reference, built once and cached.
   core::Result<World> world(const std::string& house_ref);
   // A world for a house given inline (the HTTP API's {"procthor": {...}}).
   core::Result<World> world_from_json(const core::Json& house, const std::string& source);
-  core::Result<PreparedRun> prepare_in(const World& world, const RunRequest& request, core::KbSnapshot kb);
+  core::Result<PreparedRun> prepare_in(const World& world, const RunRequest& request, const KbBinding& kb);
 
   const AssetResolver& assets() const { return assets_; }
   std::shared_ptr<const MeshLibrary> meshes() const { return meshes_; }

@@ -7,11 +7,10 @@
 #include "core/eval/aggregate.h"
 #include "core/eval/episodes_file.h"
 #include "core/loop/episode_runner.h"
-#include "core/session/run_writer.h"
 #include "sim/env/run_factory.h"
+#include "sim/env/run_recorder.h"
 #include "sim/eval/episode_pool.h"
 #include "sim/eval/eval_kb.h"
-#include "sim/render/topdown.h"
 
 namespace cogddn::sim {
 
@@ -69,12 +68,9 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
   // The snapshot the episode's round read: the source base plus earlier rounds' writes.
   auto writes = read_kb_writes(eval.dir + "/kb_writes.jsonl");
   if (!writes) return writes.error();
-  std::error_code ec;
-  fs::create_directories(run_dir, ec);
-  auto writer = core::RunWriter::create(run_dir);
-  if (!writer) return writer.error();
   const std::string scratch = (fs::temp_directory_path() / ("cogddn-replay-" + std::to_string(::getpid()) + ".sqlite")).string();
   auto kb = snapshot_for_round(eval.config.kb_path, *writes, episode->round, scratch);
+  std::error_code ec;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(scratch + suffix, ec);
   if (!kb) return kb.error();
 
@@ -85,6 +81,9 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
   if (!factory) return factory.error();
   auto world = (*factory)->world(episode->spec.house);
   if (!world) return world.error();
+  auto recorder = RunRecorder::create(run_dir, world->house);
+  if (!recorder) return recorder.error();
+  RunRecorder& rec = **recorder;
   RunRequest req;
   req.house = episode->spec.house;
   req.demand = episode->spec.demand;
@@ -95,40 +94,22 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
   req.agent = eval.config.agent;
   req.agent.train_instructions = effective_train_instructions(eval.config);
   req.episode_id = episode->spec.id;
-  req.frame_path_prefix = fs::absolute((*writer)->frame_prefix()).string();
-  auto prepared = (*factory)->prepare_in(*world, req, *kb);
+  req.frame_path_prefix = rec.frame_prefix();
+  // The episode read its round's frozen snapshot; so does its replay.
+  auto prepared = (*factory)->prepare_in(*world, req, KbBinding::frozen(*kb));
   if (!prepared) return prepared.error();
 
-  core::RunWriter& w = **writer;
-  const core::Json header = {{"episode",
-                              {{"house", episode->spec.house},
-                               {"demand", episode->spec.demand},
-                               {"goal_categories", episode->spec.goal_categories},
-                               {"goals_inferred", false},
-                               {"start", core::pose_to_json(episode->spec.start)},
-                               {"max_steps", episode->spec.max_steps}}},
-                             {"config", core::agent_config_to_json(req.agent)},
-                             {"evaluation", {{"dir", eval.dir}, {"episode", core::eval_episode_to_json(*episode)}}}};
-  if (auto s = w.write_header(header); !s) return s.error();
+  core::Json header = run_header(episode->spec, false, req.agent);
+  header["evaluation"] = {{"dir", eval.dir}, {"episode", core::eval_episode_to_json(*episode)}};
+  if (auto s = rec.start(header); !s) return s.error();
   std::optional<core::Error> write_error;
   auto on_step = [&](const core::StepRecord& r) {
-    if (r.frame)
-      if (auto s = w.write_frame(r.step, *r.frame); !s && !write_error) write_error = s.error();
-    if (auto s = w.write_step(r); !s && !write_error) write_error = s.error();
+    if (auto s = rec.record(r); !s && !write_error) write_error = s.error();
     return !write_error;
   };
   core::EpisodeOutcome run = core::run_episode(*prepared->parts.env, *prepared->parts.agent, *world->oracle,
                                                prepared->parts.spec, episode->seed, on_step);
   if (write_error) return *write_error;
-
-  TopdownOverlay overlay;
-  for (const core::StepRecord& r : run.records) overlay.trajectory.push_back(r.pose.position);
-  if (!run.records.empty()) overlay.agent = run.records.back().pose;
-  const House& house = *world->house;
-  for (size_t i = 0; i < house.objects.size(); ++i)
-    for (const std::string& g : episode->spec.goal_categories)
-      if (house.objects[i].category == g) overlay.goal_objects.push_back(i);
-  if (auto s = core::write_png(render_topdown(house, overlay), run_dir + "/topdown.png"); !s) return s.error();
 
   out.result = episode_result(*episode, run);
   const core::EpisodeResult& r = out.result;
@@ -147,7 +128,7 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
                                 {"kb_written", r.kb_written},
                                 {"wall_ms", run.wall_ms},
                                 {"matches_evaluation", out.matches_recorded}}}};
-  if (auto s = w.finish(outcome); !s) return s.error();
+  if (auto s = rec.finish(episode->spec.goal_categories, outcome); !s) return s.error();
   out.run_dir = run_dir;
   // The frames are on disk now; records without them keep a replay's memory small.
   for (core::StepRecord& rec : run.records) rec.frame.reset();

@@ -1,5 +1,6 @@
 #include "sim/house/house.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -99,6 +100,14 @@ double House::floor_area_m2() const {
   double a = 0;
   for (const Room& r : rooms) a += r.area_m2();
   return a;
+}
+
+std::vector<size_t> House::objects_of(const std::vector<std::string>& categories) const {
+  std::vector<size_t> out;
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (std::find(categories.begin(), categories.end(), objects[i].category) != categories.end())
+      out.push_back(i);
+  return out;
 }
 
 }  // namespace cogddn::sim

@@ -90,6 +90,8 @@ struct House {
   // x-z bounds of all floor polygons: {min, max}
   std::pair<Vec2, Vec2> bounds() const;
   double floor_area_m2() const;
+  // Indices into `objects` of those whose category is one of `categories` (a run's goals).
+  std::vector<size_t> objects_of(const std::vector<std::string>& categories) const;
 };
 
 }  // namespace cogddn::sim

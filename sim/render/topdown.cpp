@@ -199,4 +199,13 @@ core::Image render_topdown(const House& house, const TopdownOverlay& overlay,
   return image;
 }
 
+core::Image trajectory_topdown(const House& house, const std::vector<core::Pose>& trajectory,
+                               const std::vector<std::string>& goal_categories) {
+  TopdownOverlay overlay;
+  for (const core::Pose& p : trajectory) overlay.trajectory.push_back(p.position);
+  if (!trajectory.empty()) overlay.agent = trajectory.back();
+  overlay.goal_objects = house.objects_of(goal_categories);
+  return render_topdown(house, overlay);
+}
+
 }  // namespace cogddn::sim

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/agent/pose.h"
@@ -48,5 +49,10 @@ class TopdownProjection {
 // An RGB image of the house. Never fails; an empty house gives a blank margin-sized map.
 core::Image render_topdown(const House& house, const TopdownOverlay& overlay = {},
                            const TopdownSpec& spec = {});
+
+// A run's map: the trajectory walked (poses 0..n), the agent at the last pose and the
+// objects of the goal categories highlighted.
+core::Image trajectory_topdown(const House& house, const std::vector<core::Pose>& trajectory,
+                               const std::vector<std::string>& goal_categories);
 
 }  // namespace cogddn::sim

@@ -40,7 +40,7 @@ void run_summary(const ViewModel& vm) {
   ImGui::TextColored(kTextMuted, "(goals score the run; the agent never sees them)");
   labelled_text("start", core::to_string(run->spec.start));
   labelled_text("agent", core::agent_config_to_json(run->setup.agent).dump());
-  ImGui::TextColored(kTextMuted, "KB snapshot: %zu entries  |  built in %.0f ms", run->kb_entries,
+  ImGui::TextColored(kTextMuted, "KB: %zu entries (live)  |  built in %.0f ms", run->kb_entries,
                      run->load_ms);
 }
 

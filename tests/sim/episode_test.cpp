@@ -34,7 +34,7 @@ TEST(Episode, TheAgentFindsTheTargetInTheNextRoom) {
   req.goals = {"Fridge"};
   req.start = core::Pose{{1.0, 2.0}, 180, 0};  // facing away from the door
   req.agent.perception.mode = core::PerceptionSpec::Mode::Oracle;
-  auto prepared = factory()->prepare_in(world, req, core::KbSnapshot{});
+  auto prepared = factory()->prepare_in(world, req, sim::KbBinding::none());
   ASSERT_TRUE(prepared.ok()) << prepared.error().message();
   const core::EpisodeOutcome out = core::run_episode(*prepared->parts.env, *prepared->parts.agent,
                                                      *world.oracle, prepared->parts.spec, 1);
@@ -53,7 +53,7 @@ TEST(Episode, AGeneratedHouseRunsToAScoredEnd) {
   req.house = "gen:5";
   req.demand = "I am thirsty";
   req.max_steps = 40;
-  auto prepared = factory()->prepare(req, core::KbSnapshot{});
+  auto prepared = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_TRUE(prepared.ok()) << prepared.error().message();
   EXPECT_FALSE(prepared->parts.spec.goal_categories.empty());
   const core::EpisodeOutcome out = core::run_episode(*prepared->parts.env, *prepared->parts.agent,
@@ -72,22 +72,22 @@ TEST(Episode, BadRequestsSayWhatIsWrong) {
   RunRequest req;
   req.house = "gen:abc";
   req.demand = "I am thirsty";
-  auto r = factory()->prepare(req, core::KbSnapshot{});
+  auto r = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("gen:abc"), std::string::npos) << r.error().message();
   req.house = "gen:1";
   req.demand = "";
-  r = factory()->prepare(req, core::KbSnapshot{});
+  r = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "demand: must not be empty");
   req.demand = "I am thirsty";
   req.goals = {"Spaceship"};
-  r = factory()->prepare(req, core::KbSnapshot{});
+  r = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message(), "goals: unknown category \"Spaceship\"");
   req.goals = {};
   req.start = core::Pose{{-50, -50}, 0, 0};
-  r = factory()->prepare(req, core::KbSnapshot{});
+  r = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message().find("start: the agent cannot stand at"), std::string::npos);
 }

@@ -24,7 +24,7 @@ KbEntry random_entry(Rng& rng, KbProcess process) {
   e.source = KbSource::Expert;
   e.demand = "I would like something to drink while I read";
   Situation& s = e.situation;
-  s.process = std::string(kb_process_name(process));
+  s.process = process;
   if (process == KbProcess::Exploit) {
     s.target_categories = {"Mug"};
     s.target_bearing_deg = rng.uniform(-60, 60);

@@ -11,6 +11,7 @@
 
 #include "cli/agent_flags.h"
 #include "cli/commands.h"
+#include "core/common/clock.h"
 #include "core/eval/table_format.h"
 #include "core/reason/openai/reasoner_factory.h"
 #include "sim/eval/evaluation.h"
@@ -119,15 +120,16 @@ class ProgressView {
 
   void show(const std::string& prefix, const sim::EvalProgress& p) {
     if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    const bool over = p.state != "running";
-    if (!tty_ && !over && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
-    last_ = now;
+    const bool over = p.state != sim::EvalState::Running;
+    if (!tty_ && !over && core::ms_since(last_) / 1000 < interval_s_) return;
+    last_ = core::SteadyClock::now();
     char stats[200];
     std::snprintf(stats, sizeof stats, "%d/%d  %.2f ep/s  ETA %s  NSR %.1f%% SPL %.1f%% SSR %.1f%%", p.done, p.total,
                   p.episodes_per_s, p.episodes_per_s > 0 ? duration_text(p.eta_s).c_str() : "-", 100 * p.nsr,
                   100 * p.spl, 100 * p.ssr);
-    std::string phase = p.phase == "running" || p.phase.empty() ? "" : " (" + p.phase + ")";
+    std::string phase = p.phase == sim::EvalPhase::Running || p.phase == sim::EvalPhase::None
+                            ? ""
+                            : " (" + std::string(sim::eval_phase_name(p.phase)) + ")";
     if (p.rounds > 1 && p.round > 0) phase += " round " + std::to_string(p.round) + "/" + std::to_string(p.rounds);
     if (tty_) {
       constexpr int kWidth = 28;
@@ -135,9 +137,9 @@ class ProgressView {
       std::string bar(size_t(filled), '#');
       bar += std::string(size_t(kWidth - filled), '.');
       std::fprintf(stderr, "\r\033[K%s[%s] %s%s", prefix.c_str(), bar.c_str(), stats, phase.c_str());
-      if (over) std::fprintf(stderr, "  %s\n", p.state.c_str());
+      if (over) std::fprintf(stderr, "  %s\n", sim::eval_state_name(p.state));
     } else {
-      std::fprintf(stderr, "%seval %s: %s%s\n", prefix.c_str(), over ? p.state.c_str() : "running", stats,
+      std::fprintf(stderr, "%seval %s: %s%s\n", prefix.c_str(), sim::eval_state_name(p.state), stats,
                    phase.c_str());
     }
     std::fflush(stderr);
@@ -147,7 +149,7 @@ class ProgressView {
   bool tty_;
   double interval_s_;
   bool quiet_;
-  std::chrono::steady_clock::time_point last_{};
+  core::SteadyClock::time_point last_{};
 };
 
 void run_single(const sim::EvalConfig& c, const EvalOptions& o) {
@@ -158,7 +160,7 @@ void run_single(const sim::EvalConfig& c, const EvalOptions& o) {
   for (;;) {
     const sim::EvalProgress p = (*eval)->progress();
     view.show("", p);
-    if (p.state != "running") break;
+    if (p.state != sim::EvalState::Running) break;
     if (interrupted && !cancelled) {
       std::fprintf(stderr, "\ninterrupted: finishing the episodes in flight (results so far are kept; --resume "
                            "continues)\n");
@@ -169,7 +171,7 @@ void run_single(const sim::EvalConfig& c, const EvalOptions& o) {
   }
   (*eval)->wait();
   const sim::EvalProgress p = (*eval)->progress();
-  if (p.state == "failed") throw CommandError{p.error};
+  if (p.state == sim::EvalState::Failed) throw CommandError{p.error};
   const core::Json summary = (*eval)->summary_json();
   const std::vector<core::EpisodeResult> results = (*eval)->results();
   sim::SummaryInputs in;
@@ -189,7 +191,7 @@ void run_single(const sim::EvalConfig& c, const EvalOptions& o) {
               timing.value("wall_s", 0.0), timing.value("episodes_per_s", 0.0), c.jobs,
               summary["provenance"].value("gl_renderer", std::string("?")).c_str());
   if (!c.out_dir.empty()) std::printf("results: %s/results.jsonl, summary: %s/summary.{json,md,csv}\n", c.out_dir.c_str(), c.out_dir.c_str());
-  if (p.state == "cancelled") throw CommandError{"cancelled after " + std::to_string(p.done) + " episodes", 130};
+  if (p.state == sim::EvalState::Cancelled) throw CommandError{"cancelled after " + std::to_string(p.done) + " episodes", 130};
 }
 
 void run_table_mode(const sim::EvalConfig& c, const EvalOptions& o) {
@@ -201,22 +203,22 @@ void run_table_mode(const sim::EvalConfig& c, const EvalOptions& o) {
   size_t runnable = 0;
   for (const auto& r : *rows) runnable += r.applicable;
   std::vector<std::pair<std::string, double>> walls;
-  auto t_row = std::chrono::steady_clock::now();
+  auto t_row = core::SteadyClock::now();
   size_t current = 0;
   auto on_progress = [&](const sim::TableRowSpec& row, size_t number, const sim::EvalProgress& p) {
-    if (number != current) current = number, t_row = std::chrono::steady_clock::now();
+    if (number != current) current = number, t_row = core::SteadyClock::now();
     if (interrupted) cancel = true;
     view.show(row.key + " (" + std::to_string(number) + "/" + std::to_string(rows->size()) + ") ", p);
-    if (p.state != "running") walls.push_back({row.key, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_row).count()});
+    if (p.state != sim::EvalState::Running) walls.push_back({row.key, core::ms_since(t_row) / 1000});
   };
   std::fprintf(stderr, "table: %zu rows to run on the same episodes\n", runnable);
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = core::SteadyClock::now();
   auto out = sim::run_table(c, *rows, on_progress, cancel);
   if (!out) throw CommandError{out.error().message()};
   std::printf("%s\n", core::table_markdown(out->rows, sim::eval_cells(c)).c_str());
   for (const auto& [key, wall] : walls) std::printf("row %s: %.1f s\n", key.c_str(), wall);
   std::printf("total %.1f s; table: %s/table.{md,csv,json}\n",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), c.out_dir.c_str());
+              core::ms_since(t0) / 1000, c.out_dir.c_str());
 }
 
 void run_replay(const EvalOptions& o) {

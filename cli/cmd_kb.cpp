@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "core/common/clock.h"
 #include "core/kb/entry_json.h"
 #include "core/kb/sharegpt_export.h"
 #include "core/kb/store.h"
@@ -83,15 +84,6 @@ int64_t parse_utc_ms(const std::string& text, const char* flag) {
   return int64_t(timegm(&tm)) * 1000;
 }
 
-std::string utc_text(int64_t ms) {
-  const std::time_t seconds = std::time_t(ms / 1000);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
-  return buf;
-}
-
 core::KbQuery make_query(const FilterOptions& f) {
   core::KbQuery q;
   if (!f.source.empty()) {
@@ -162,10 +154,11 @@ void run_list(const ListOptions& o) {
               "target", "decision", "rev", "created (UTC)", "description");
   for (const core::KbEntry& e : page->entries) {
     std::printf("%7lld  %-10s  %-7s  %-16s  %-22s  %4lld  %-19s  %s\n", (long long)e.id,
-                std::string(core::kb_source_name(e.source)).c_str(), e.situation.process.c_str(),
+                std::string(core::kb_source_name(e.source)).c_str(),
+                std::string(core::kb_process_name(e.situation.process)).c_str(),
                 clip(joined(e.situation.target_categories), 16).c_str(),
                 clip(core::decision_text(e.decision), 22).c_str(), (long long)e.revision,
-                utc_text(e.created_ms).c_str(), clip(e.description, 60).c_str());
+                core::utc_text(e.created_ms).c_str(), clip(e.description, 60).c_str());
   }
   const int64_t pages = (page->total + q.limit - 1) / q.limit;
   std::printf(
@@ -186,13 +179,13 @@ void run_show(const ShowOptions& o) {
   const core::Situation& s = e.situation;
   std::printf("entry %lld, revision %lld\n", (long long)e.id, (long long)e.revision);
   std::printf("  source       %s\n", std::string(core::kb_source_name(e.source)).c_str());
-  std::printf("  created      %s UTC, updated %s UTC\n", utc_text(e.created_ms).c_str(),
-              utc_text(e.updated_ms).c_str());
+  std::printf("  created      %s UTC, updated %s UTC\n", core::utc_text(e.created_ms).c_str(),
+              core::utc_text(e.updated_ms).c_str());
   if (!e.episode_id.empty() || e.step >= 0)
     std::printf("  episode      %s, step %d\n", e.episode_id.empty() ? "-" : e.episode_id.c_str(),
                 e.step);
   std::printf("  demand       %s\n", e.demand.c_str());
-  std::printf("  process      %s\n", s.process.c_str());
+  std::printf("  process      %s\n", std::string(core::kb_process_name(s.process)).c_str());
   if (!s.target_categories.empty())
     std::printf("  target       %s, bearing %.1f deg (+ right), distance %.2f m\n",
                 joined(s.target_categories).c_str(), s.target_bearing_deg, s.target_distance_m);

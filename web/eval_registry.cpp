@@ -1,13 +1,13 @@
 #include "web/eval_registry.h"
 
-#include <chrono>
+#include "core/common/clock.h"
 
 namespace cogddn::web {
 
 int EvalRegistry::running_locked() const {
   int n = pending_;
   for (const auto& [id, e] : evals_)
-    if (e->evaluation->progress().state == "running") ++n;
+    if (e->evaluation->progress().state == sim::EvalState::Running) ++n;
   return n;
 }
 
@@ -16,10 +16,7 @@ std::optional<std::string> EvalRegistry::reserve() {
   if (running_locked() >= max_running_) return std::nullopt;
   ++pending_;
   // Ids count up and carry the start time, so they stay unique across server restarts.
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
-  return "e" + std::to_string(ms) + "-" + std::to_string(next_++);
+  return "e" + std::to_string(core::unix_ms()) + "-" + std::to_string(next_++);
 }
 
 void EvalRegistry::release(const std::string&) {

@@ -3,6 +3,7 @@
 // its data folder.
 #include <thread>
 
+#include "core/common/clock.h"
 #include "sim/eval/eval_config.h"
 #include "web/request_io.h"
 #include "web/reserved_slot.h"
@@ -13,15 +14,9 @@ namespace cogddn::web {
 
 namespace {
 
-int64_t now_ms() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 core::Json progress_json(const sim::EvalProgress& p) {
-  return {{"state", p.state},
-          {"phase", p.phase},
+  return {{"state", sim::eval_state_name(p.state)},
+          {"phase", sim::eval_phase_name(p.phase)},
           {"done", p.done},
           {"total", p.total},
           {"episodes_per_s", p.episodes_per_s},
@@ -123,7 +118,7 @@ Answer start_eval(ServerContext& ctx, const Call& call) {
   if (!evaluation) return from_error(evaluation.error());
   auto entry = std::make_shared<EvalEntry>();
   entry->id = *id;
-  entry->created_ms = now_ms();
+  entry->created_ms = core::unix_ms();
   entry->out_dir = out_dir;
   entry->evaluation = std::move(evaluation).value();
   core::Json j = eval_json(*entry);
@@ -147,10 +142,12 @@ Answer get_eval(ServerContext& ctx, const Call& call) {
 Answer cancel_eval(ServerContext& ctx, const Call& call) {
   auto e = find_eval(ctx, call.param(0));
   if (!e) return e.error();
-  if (const std::string state = (*e)->evaluation->progress().state; state != "running") {
-    ApiError error = conflict("evaluation " + (*e)->id + " is " + state + ", not running");
+  if (const sim::EvalState state = (*e)->evaluation->progress().state;
+      state != sim::EvalState::Running) {
+    const std::string state_name = sim::eval_state_name(state);
+    ApiError error = conflict("evaluation " + (*e)->id + " is " + state_name + ", not running");
     error.type = "not_running";
-    error.details["state"] = state;
+    error.details["state"] = state_name;
     return error;
   }
   (*e)->evaluation->cancel();

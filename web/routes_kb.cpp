@@ -138,6 +138,15 @@ Answer delete_entry(ServerContext& ctx, const Call& call) {
   return Reply::no_content();
 }
 
+// A situation that did not parse; an unknown process is worded as the query parameter's is.
+ApiError situation_error(const core::Error& error, const core::Json& situation) {
+  const auto process = situation.find("process");
+  if (error.where == "situation.process" && process != situation.end() && process->is_string())
+    return unprocessable("situation.process: \"" + process->get<std::string>() +
+                         "\" is not explore or exploit");
+  return from_error(error);
+}
+
 Answer nearest_entries(ServerContext& ctx, const Call& call) {
   auto store = store_of(ctx);
   if (!store) return store.error();
@@ -151,15 +160,12 @@ Answer nearest_entries(ServerContext& ctx, const Call& call) {
       if (it.key() != "situation" && it.key() != "k")
         j.fail(it.key() + ": unknown field (expected situation or k)");
     auto s = core::situation_from_json(j["situation"]);
-    if (!s) return from_error(s.error());
+    if (!s) return situation_error(s.error(), body->at("situation"));
     situation = std::move(s).value();
     if (auto v = j.get("k")) k = int(v->number_in(1, 100));
   } catch (const core::JsonError& e) {
     return from_error(e.error());
   }
-  if (!core::parse_kb_process(situation.process))
-    return unprocessable("situation.process: \"" + situation.process +
-                         "\" is not explore or exploit");
   auto matches = ctx.retriever->nearest(situation, k);
   if (!matches) return from_kb_error(matches.error());
   core::Json out = core::Json::array();

@@ -1,4 +1,5 @@
 // /v1/health, /v1/openapi.json and the studio's files at /.
+#include "core/common/clock.h"
 #include "web/server_context.h"
 #include "web/static_files.h"
 
@@ -10,14 +11,13 @@ Answer health(ServerContext& ctx) {
   int running_evals = 0;
   const auto evals = ctx.evals->list();
   for (const auto& e : evals)
-    if (e->evaluation->progress().state == "running") ++running_evals;
+    if (e->evaluation->progress().state == sim::EvalState::Running) ++running_evals;
   core::Json kb = nullptr;
   if (ctx.kb) {
     auto count = ctx.kb->count();
     kb = {{"path", ctx.kb->path()}, {"entries", count ? core::Json(*count) : core::Json()}};
   }
-  const double uptime_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+  const double uptime_s = core::ms_since(ctx.started) / 1000;
   return Reply::json({{"status", "ok"},
                       {"version", COGDDN_VERSION},
                       {"uptime_s", uptime_s},

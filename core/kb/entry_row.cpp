@@ -112,7 +112,7 @@ void bind_entry_content(SqliteStatement& stmt, const KbEntry& e, int p) {
   stmt.bind(p + 0, kb_source_name(e.source));
   stmt.bind(p + 1, std::string_view(e.demand));
   stmt.bind(p + 2, std::string_view(string_list_json(s.target_categories).dump()));
-  stmt.bind(p + 3, std::string_view(s.process));
+  stmt.bind(p + 3, kb_process_name(s.process));
   stmt.bind(p + 4, s.target_bearing_deg);
   stmt.bind(p + 5, s.target_distance_m);
   const std::string free = encode_free_ahead(s.free_ahead_m);
@@ -154,7 +154,10 @@ KbResult<KbEntry> read_entry_row(const SqliteStatement& stmt) {
     e.demand = stmt.column_text(5);
     Situation& s = e.situation;
     s.target_categories = parse_string_list(stmt.column_text(6), "categories");
-    s.process = stmt.column_text(7);
+    const std::string process = stmt.column_text(7);
+    auto parsed_process = parse_kb_process(process);
+    if (!parsed_process) throw JsonError("process", "unknown process \"" + process + "\"");
+    s.process = *parsed_process;
     s.target_bearing_deg = stmt.column_double(8);
     s.target_distance_m = stmt.column_double(9);
     const std::vector<uint8_t> free = stmt.column_blob(10);

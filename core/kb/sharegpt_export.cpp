@@ -108,7 +108,7 @@ std::string sharegpt_user_text(const KbEntry& e, bool with_image) {
   const Situation& s = e.situation;
   std::string out = with_image ? "<image>\n" : "";
   out += "Demand: " + one_line(e.demand) + "\n";
-  out += "Process: " + s.process + "\n";
+  out += "Process: " + std::string(kb_process_name(s.process)) + "\n";
   if (s.target_categories.empty()) {
     out += "Target: none matched in view\n";
   } else {

@@ -70,12 +70,10 @@ SituationFeatures weighted_situation_features(const Situation& s, KbProcess proc
 }
 
 double situation_distance(const Situation& a, const Situation& b) {
-  const auto pa = parse_kb_process(a.process);
-  const auto pb = parse_kb_process(b.process);
-  if (!pa || !pb || *pa != *pb) return std::numeric_limits<double>::infinity();
+  if (a.process != b.process) return std::numeric_limits<double>::infinity();
   const SituationFeatures fa = situation_features(a);
   const SituationFeatures fb = situation_features(b);
-  const SituationFeatures& w = situation_weights(*pa);
+  const SituationFeatures& w = situation_weights(a.process);
   double sum = 0;
   for (int i = 0; i < kSituationFeatureDims; ++i) {
     const double d = double(fa[i]) - double(fb[i]);
@@ -85,9 +83,6 @@ double situation_distance(const Situation& a, const Situation& b) {
 }
 
 Status validate_situation(const Situation& s) {
-  const auto process = parse_kb_process(s.process);
-  if (!process)
-    return Error{"situation.process", "\"" + s.process + "\" is not \"explore\" or \"exploit\""};
   if (!std::isfinite(s.target_bearing_deg) || std::abs(s.target_bearing_deg) > 180.0)
     return Error{"situation.target_bearing_deg", "must be a number in [-180, 180]"};
   if (!std::isfinite(s.target_distance_m) || s.target_distance_m < 0)
@@ -98,7 +93,7 @@ Status validate_situation(const Situation& s) {
   }
   if (s.horizon_deg < -90 || s.horizon_deg > 90)
     return Error{"situation.horizon_deg", "must lie in [-90, 90]"};
-  if (*process == KbProcess::Exploit && s.target_categories.empty())
+  if (s.process == KbProcess::Exploit && s.target_categories.empty())
     return Error{"situation.target_categories", "an exploit situation needs its target's category"};
   for (size_t i = 0; i < s.target_categories.size(); ++i) {
     if (s.target_categories[i].empty())
@@ -110,7 +105,7 @@ Status validate_situation(const Situation& s) {
 Json situation_to_json(const Situation& s) {
   Json free = Json::array();
   for (float v : s.free_ahead_m) free.push_back(v);
-  return Json{{"process", s.process},
+  return Json{{"process", std::string(kb_process_name(s.process))},
               {"target_categories", s.target_categories},
               {"target_bearing_deg", s.target_bearing_deg},
               {"target_distance_m", s.target_distance_m},
@@ -122,7 +117,8 @@ Json situation_to_json(const Situation& s) {
 Result<Situation> situation_from_json(const JsonView& j) {
   try {
     Situation s;
-    s.process = j["process"].str();
+    const JsonView process = j["process"];
+    const std::string process_name = process.str();
     if (auto cats = j.get("target_categories")) {
       for (size_t i = 0; i < cats->size(); ++i) s.target_categories.push_back(cats->at(i).str());
     }
@@ -137,6 +133,9 @@ Result<Situation> situation_from_json(const JsonView& j) {
     }
     if (auto v = j.get("obstacle_flag")) s.obstacle_flag = v->boolean();
     if (auto v = j.get("horizon_deg")) s.horizon_deg = int(v->integer());
+    const auto parsed = parse_kb_process(process_name);
+    if (!parsed) process.fail("\"" + process_name + "\" is not \"explore\" or \"exploit\"");
+    s.process = *parsed;
     return s;
   } catch (const JsonError& e) {
     return e.error();

@@ -30,8 +30,16 @@ namespace cogddn::core {
 inline constexpr int kFreeAheadBins = 9;  // across the 90 deg field of view
 inline constexpr float kFreeAheadCapM = 5.0f;
 
+// The two processes retrieval keeps apart; an index bucket per process.
+enum class KbProcess { Explore, Exploit };
+inline constexpr int kKbProcessCount = 2;
+
+// "explore" / "exploit" -> KbProcess; nullopt for anything else.
+std::optional<KbProcess> parse_kb_process(std::string_view name);
+std::string_view kb_process_name(KbProcess process);
+
 struct Situation {
-  std::string process;                         // "explore" or "exploit"
+  KbProcess process = KbProcess::Explore;
   std::vector<std::string> target_categories;  // O_m's categories (empty when exploring)
   double target_bearing_deg = 0;  // of the chosen target in the level camera frame, + to the right
   double target_distance_m = 0;
@@ -41,14 +49,6 @@ struct Situation {
 
   bool operator==(const Situation&) const = default;
 };
-
-// The two processes retrieval keeps apart; an index bucket per process.
-enum class KbProcess { Explore, Exploit };
-inline constexpr int kKbProcessCount = 2;
-
-// "explore" / "exploit" -> KbProcess; nullopt for anything else.
-std::optional<KbProcess> parse_kb_process(std::string_view name);
-std::string_view kb_process_name(KbProcess process);
 
 inline constexpr int kSituationFeatureDims = 13;
 using SituationFeatures = std::array<float, kSituationFeatureDims>;
@@ -60,15 +60,15 @@ const SituationFeatures& situation_weights(KbProcess process);
 // Features pre-multiplied by sqrt(weight), so that the distance of two situations is the
 // plain Euclidean distance of their weighted features (what the index stores).
 SituationFeatures weighted_situation_features(const Situation& s, KbProcess process);
-// Weighted Euclidean distance of two situations; +infinity when their processes differ or
-// either process is unknown.
+// Weighted Euclidean distance of two situations; +infinity when their processes differ.
 double situation_distance(const Situation& a, const Situation& b);
 
 // Checks the ranges a stored situation must respect; the error names the field.
 Status validate_situation(const Situation& s);
 
 Json situation_to_json(const Situation& s);
-// Reads a situation; errors name the JSON path of the bad field.
+// Reads a situation; errors name the JSON path of the bad field. The process name is checked
+// last, so a field of the wrong type or out of range is reported first.
 Result<Situation> situation_from_json(const JsonView& j);
 
 }  // namespace cogddn::core

@@ -44,7 +44,7 @@ void hash_entry(Fnv1a& h, const KbEntry& e) {
   h.str(kb_source_name(e.source));
   h.str(e.demand);
   const Situation& s = e.situation;
-  h.str(s.process);
+  h.str(kb_process_name(s.process));
   h.u64(s.target_categories.size());
   for (const std::string& c : s.target_categories) h.str(c);
   h.f64(s.target_bearing_deg);

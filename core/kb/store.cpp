@@ -9,9 +9,9 @@
 
 #include <sqlite3.h>
 
-#include <chrono>
 #include <filesystem>
 
+#include "core/common/clock.h"
 #include "core/kb/entry_row.h"
 #include "core/kb/schema.h"
 #include "core/kb/sqlite_db.h"
@@ -29,11 +29,6 @@ struct KbStore::Statements {
 };
 
 namespace {
-
-int64_t now_ms() {
-  using namespace std::chrono;
-  return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
-}
 
 // Resets a statement when leaving scope: an un-reset SELECT would hold a read transaction
 // open, pinning the WAL and hiding other processes' commits from this connection.
@@ -220,7 +215,7 @@ KbResult<KbEntry> KbStore::insert(const KbEntry& entry) {
   std::lock_guard lock(mu_);
   auto tx = SqliteTransaction::begin(db_, path_);
   if (!tx) return tx.error();
-  auto stored = insert_locked(entry, now_ms());
+  auto stored = insert_locked(entry, unix_ms());
   if (!stored) return stored.error();
   if (auto s = tx->commit(path_); !s) return s.error();
   local_commits_.fetch_add(1, std::memory_order_release);
@@ -232,7 +227,7 @@ KbResult<std::vector<int64_t>> KbStore::insert_batch(const std::vector<KbEntry>&
   std::lock_guard lock(mu_);
   auto tx = SqliteTransaction::begin(db_, path_);
   if (!tx) return tx.error();
-  const int64_t now = now_ms();
+  const int64_t now = unix_ms();
   std::vector<int64_t> ids;
   ids.reserve(entries.size());
   for (size_t i = 0; i < entries.size(); ++i) {
@@ -270,7 +265,7 @@ KbResult<KbEntry> KbStore::update(const KbEntry& entry, std::optional<int64_t> e
   {
     SqliteStatement& stmt = stmts_->update;
     ResetOnExit guard{stmt};
-    stmt.bind(1, now_ms());
+    stmt.bind(1, unix_ms());
     bind_entry_content(stmt, entry, 2);
     stmt.bind(20, *seq);
     stmt.bind(21, entry.id);
@@ -336,13 +331,10 @@ KbResult<KbEntry> KbStore::get(int64_t id) const {
   return get_locked(id);
 }
 
-KbResult<KbPage> KbStore::list(const KbQuery& q) const {
-  if (q.limit < 1 || q.limit > kMaxListLimit)
-    return KbError{KbErrorKind::Invalid, "limit",
-                   "must lie in [1, " + std::to_string(kMaxListLimit) + "]", 0};
-  if (q.page < 1) return KbError{KbErrorKind::Invalid, "page", "must be >= 1", 0};
+namespace {
 
-  // Filters, with their parameters bound in order.
+// A listing's filters as SQL, with their parameters numbered ?1, ?2, ... in binding order.
+struct ListSql {
   std::string where = " WHERE 1";
   std::vector<std::string> texts;
   std::vector<int64_t> ints;
@@ -351,52 +343,106 @@ KbResult<KbPage> KbStore::list(const KbQuery& q) const {
     size_t index;
   };
   std::vector<Param> params;
-  auto text_param = [&](std::string v) {
+
+  std::string text_param(std::string v) {
     texts.push_back(std::move(v));
     params.push_back({true, texts.size() - 1});
     return "?" + std::to_string(params.size());
-  };
-  auto int_param = [&](int64_t v) {
+  }
+  std::string int_param(int64_t v) {
     ints.push_back(v);
     params.push_back({false, ints.size() - 1});
     return "?" + std::to_string(params.size());
-  };
-  if (q.source) where += " AND source = " + text_param(std::string(kb_source_name(*q.source)));
-  if (q.process) where += " AND process = " + text_param(std::string(kb_process_name(*q.process)));
-  if (!q.category.empty())
-    where += " AND EXISTS (SELECT 1 FROM kb_entry_categories c WHERE c.category = " +
-             text_param(q.category) + " AND c.entry_id = kb_entries.id)";
-  if (!q.tag.empty())
-    where += " AND EXISTS (SELECT 1 FROM kb_entry_tags t WHERE t.tag = " + text_param(q.tag) +
-             " AND t.entry_id = kb_entries.id)";
-  if (!q.text.empty()) {
-    const std::string p = text_param(like_pattern(q.text));
-    where += " AND (description LIKE " + p + " ESCAPE '\\' OR reasoning LIKE " + p +
-             " ESCAPE '\\' OR demand LIKE " + p + " ESCAPE '\\')";
   }
-  if (q.created_from_ms) where += " AND created_ms >= " + int_param(*q.created_from_ms);
-  if (q.created_to_ms) where += " AND created_ms < " + int_param(*q.created_to_ms);
-  const size_t filter_params = params.size();
-
-  std::string page_where = where;
-  if (q.after_id)
-    page_where +=
-        std::string(" AND id ") + (q.newest_first ? "<" : ">") + " " + int_param(*q.after_id);
-  const int64_t offset = q.after_id ? 0 : int64_t(q.page - 1) * q.limit;
-  // One row more than a page tells whether another page follows.
-  const std::string select = "SELECT " + entry_select_columns() + " FROM kb_entries" + page_where +
-                             " ORDER BY id " + (q.newest_first ? "DESC" : "ASC") + " LIMIT " +
-                             std::to_string(q.limit + 1) + " OFFSET " + std::to_string(offset);
-  const std::string count_sql = "SELECT count(*) FROM kb_entries" + where;
-
-  auto bind_all = [&](SqliteStatement& stmt, size_t n) {
+  // Binds the first `n` parameters (the count binds the filters' only).
+  void bind(SqliteStatement& stmt, size_t n) const {
     for (size_t i = 0; i < n; ++i) {
       if (params[i].is_text)
         stmt.bind(int(i + 1), std::string_view(texts[params[i].index]));
       else
         stmt.bind(int(i + 1), ints[params[i].index]);
     }
-  };
+  }
+};
+
+// Filters, with their parameters bound in order.
+ListSql list_filters(const KbQuery& q) {
+  ListSql sql;
+  std::string& where = sql.where;
+  if (q.source) where += " AND source = " + sql.text_param(std::string(kb_source_name(*q.source)));
+  if (q.process)
+    where += " AND process = " + sql.text_param(std::string(kb_process_name(*q.process)));
+  if (!q.category.empty())
+    where += " AND EXISTS (SELECT 1 FROM kb_entry_categories c WHERE c.category = " +
+             sql.text_param(q.category) + " AND c.entry_id = kb_entries.id)";
+  if (!q.tag.empty())
+    where += " AND EXISTS (SELECT 1 FROM kb_entry_tags t WHERE t.tag = " + sql.text_param(q.tag) +
+             " AND t.entry_id = kb_entries.id)";
+  if (!q.text.empty()) {
+    const std::string p = sql.text_param(like_pattern(q.text));
+    where += " AND (description LIKE " + p + " ESCAPE '\\' OR reasoning LIKE " + p +
+             " ESCAPE '\\' OR demand LIKE " + p + " ESCAPE '\\')";
+  }
+  if (q.created_from_ms) where += " AND created_ms >= " + sql.int_param(*q.created_from_ms);
+  if (q.created_to_ms) where += " AND created_ms < " + sql.int_param(*q.created_to_ms);
+  return sql;
+}
+
+// The number of entries matching the filters (the first `filter_params` parameters).
+KbResult<int64_t> count_matching(sqlite3* db, const std::string& path, const std::string& count_sql,
+                                 const ListSql& sql, size_t filter_params) {
+  auto stmt = sqlite_prepare(db, count_sql, false);
+  if (!stmt) return stmt.error().within(path);
+  sql.bind(*stmt, filter_params);
+  const int rc = stmt->step();
+  if (rc != SQLITE_ROW) return sqlite_error(db, rc, path);
+  return stmt->column_int(0);
+}
+
+// Up to `limit` entries; `select` asks for one row more, whose presence sets the cursor.
+KbResult<KbPage> read_page(sqlite3* db, const std::string& path, const std::string& select,
+                           const ListSql& sql, int limit) {
+  auto stmt = sqlite_prepare(db, select, false);
+  if (!stmt) return stmt.error().within(path);
+  sql.bind(*stmt, sql.params.size());
+  KbPage page;
+  bool more = false;
+  for (;;) {
+    const int rc = stmt->step();
+    if (rc == SQLITE_DONE) break;
+    if (rc != SQLITE_ROW) return sqlite_error(db, rc, path);
+    if (int(page.entries.size()) == limit) {
+      more = true;
+      break;
+    }
+    auto entry = read_entry_row(*stmt);
+    if (!entry) return entry.error();
+    page.entries.push_back(std::move(entry).value());
+  }
+  if (more) page.next_cursor = page.entries.back().id;
+  return page;
+}
+
+}  // namespace
+
+KbResult<KbPage> KbStore::list(const KbQuery& q) const {
+  if (q.limit < 1 || q.limit > kMaxListLimit)
+    return KbError{KbErrorKind::Invalid, "limit",
+                   "must lie in [1, " + std::to_string(kMaxListLimit) + "]", 0};
+  if (q.page < 1) return KbError{KbErrorKind::Invalid, "page", "must be >= 1", 0};
+
+  ListSql sql = list_filters(q);
+  const size_t filter_params = sql.params.size();
+  std::string page_where = sql.where;
+  if (q.after_id)
+    page_where +=
+        std::string(" AND id ") + (q.newest_first ? "<" : ">") + " " + sql.int_param(*q.after_id);
+  const int64_t offset = q.after_id ? 0 : int64_t(q.page - 1) * q.limit;
+  // One row more than a page tells whether another page follows.
+  const std::string select = "SELECT " + entry_select_columns() + " FROM kb_entries" + page_where +
+                             " ORDER BY id " + (q.newest_first ? "DESC" : "ASC") + " LIMIT " +
+                             std::to_string(q.limit + 1) + " OFFSET " + std::to_string(offset);
+  const std::string count_sql = "SELECT count(*) FROM kb_entries" + sql.where;
 
   std::lock_guard lock(mu_);
   // Both statements in one read transaction, so total and page agree.
@@ -406,34 +452,13 @@ KbResult<KbPage> KbStore::list(const KbQuery& q) const {
     ~EndRead() { sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr); }
   } end_read{db_};
 
-  KbPage page;
-  page.page = q.after_id ? 1 : q.page;
-  page.limit = q.limit;
-  {
-    auto stmt = sqlite_prepare(db_, count_sql, false);
-    if (!stmt) return stmt.error().within(path_);
-    bind_all(*stmt, filter_params);
-    const int rc = stmt->step();
-    if (rc != SQLITE_ROW) return sqlite_error(db_, rc, path_);
-    page.total = stmt->column_int(0);
-  }
-  auto stmt = sqlite_prepare(db_, select, false);
-  if (!stmt) return stmt.error().within(path_);
-  bind_all(*stmt, params.size());
-  bool more = false;
-  for (;;) {
-    const int rc = stmt->step();
-    if (rc == SQLITE_DONE) break;
-    if (rc != SQLITE_ROW) return sqlite_error(db_, rc, path_);
-    if (int(page.entries.size()) == q.limit) {
-      more = true;
-      break;
-    }
-    auto entry = read_entry_row(*stmt);
-    if (!entry) return entry.error();
-    page.entries.push_back(std::move(entry).value());
-  }
-  if (more) page.next_cursor = page.entries.back().id;
+  auto total = count_matching(db_, path_, count_sql, sql, filter_params);
+  if (!total) return total.error();
+  auto page = read_page(db_, path_, select, sql, q.limit);
+  if (!page) return page.error();
+  page->total = *total;
+  page->page = q.after_id ? 1 : q.page;
+  page->limit = q.limit;
   return page;
 }
 

@@ -4,7 +4,7 @@
 
 namespace cogddn::core {
 
-Situation make_situation(const std::string& process, const FreeSpaceProfile& fs, const Pose& pose,
+Situation make_situation(KbProcess process, const FreeSpaceProfile& fs, const Pose& pose,
                          const std::optional<TargetEstimate>& target, bool obstacle_flag) {
   Situation s;
   s.process = process;

@@ -13,7 +13,7 @@
 
 namespace cogddn::core {
 
-Situation make_situation(const std::string& process, const FreeSpaceProfile& free_space, const Pose& pose,
+Situation make_situation(KbProcess process, const FreeSpaceProfile& free_space, const Pose& pose,
                          const std::optional<TargetEstimate>& target, bool obstacle_flag);
 
 // The estimate of a detection as a target (the level-frame centre's bearing, distance, height).

@@ -98,7 +98,7 @@ struct ReflectInput {
   const Hindrance& hindrance;
   const View& before;  // the snapshot the failing decision was made on
   const Thought& failed_thought;
-  const std::string& failed_process;  // "explore" or "exploit"
+  KbProcess failed_process;
   const std::vector<Match>& matched_before;
   const std::optional<TargetEstimate>& target_before;
   const View& now;  // what the agent sees after the failure

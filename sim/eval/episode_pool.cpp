@@ -1,27 +1,17 @@
 #include "sim/eval/episode_pool.h"
 
-#include <chrono>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include "core/common/clock.h"
 #include "core/loop/episode_runner.h"
 #include "core/runtime/agent_factory.h"
 #include "sim/env/sim_environment.h"
 #include "sim/render/osmesa_context.h"
 
 namespace cogddn::sim {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-}  // namespace
 
 core::EpisodeResult episode_result(const core::EvalEpisode& e, const core::EpisodeOutcome& out) {
   core::EpisodeResult r;
@@ -80,10 +70,10 @@ core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& e
       const auto& group = groups[g];
       auto world = worlds.get(group.front()->spec.house);
       if (!world) return fail(world.error());
-      const auto t_build = Clock::now();
+      const auto t_build = core::SteadyClock::now();
       auto renderer = Renderer::create(*world->house, *spec.meshes, *context, spec.camera);
       if (!renderer) return fail(renderer.error().within(world->house->source));
-      const double build_ms = ms_since(t_build);
+      const double build_ms = core::ms_since(t_build);
       {
         std::lock_guard lock(mu);
         stats.renderers_built++;
@@ -101,9 +91,9 @@ core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& e
         ctx.camera_height_m = spec.camera.camera_height_m;
         auto agent = core::make_agent(spec.agent, ctx);
         if (!agent) return fail(agent.error().within(e->spec.id));
-        const auto t_run = Clock::now();
+        const auto t_run = core::SteadyClock::now();
         core::EpisodeOutcome out = core::run_episode(env, **agent, *world->oracle, e->spec, e->seed);
-        const double run_ms = ms_since(t_run);
+        const double run_ms = core::ms_since(t_run);
         {
           std::lock_guard lock(mu);
           stats.episode_ms += run_ms;

@@ -4,7 +4,6 @@
 
 #include <stdlib.h>
 
-#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <set>
 
 #include "core/catalog/category_table.h"
+#include "core/common/clock.h"
 #include "core/common/utf8.h"
 #include "core/kb/store.h"
 #include "core/match/instruction_set.h"
@@ -30,12 +30,7 @@ namespace cogddn::sim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Configuration keys that may change between a run and its resume.
 const std::set<std::string> kResumeFree = {"jobs", "resume", "out_dir", "episodes_out", "label"};
@@ -153,6 +148,80 @@ core::Result<std::string> make_temp_dir() {
   return templ;
 }
 
+// The episodes of an episodes file and the number of rounds they span.
+struct GivenEpisodes {
+  core::EpisodeSet set;
+  int rounds = 1;
+};
+
+// Reads config.episodes_file; errors when it spans other rounds than those asked for, or
+// rounds that would have to be sharded.
+core::Result<GivenEpisodes> read_given_episodes(const EvalConfig& config) {
+  auto set = core::read_episode_set(config.episodes_file);
+  if (!set) return set.error();
+  int max_round = 1;
+  for (const core::EvalEpisode& e : set->episodes) max_round = std::max(max_round, e.round);
+  if (config.reflection_rounds > 0 && config.reflection_rounds != max_round)
+    return core::Error{"reflection_rounds", std::to_string(config.reflection_rounds) +
+                                                " rounds asked for, but " + config.episodes_file +
+                                                " holds " + std::to_string(max_round)};
+  if (config.shard_count > 1 && max_round > 1)
+    return core::Error{"shard_count",
+                       "the episodes file holds reflection rounds, which cannot be sharded"};
+  return GivenEpisodes{std::move(set).value(), max_round};
+}
+
+// The knowledge base the episodes start from (an empty one without kb_path).
+core::Result<core::KbSnapshot> load_source_kb(const EvalConfig& config) {
+  if (config.kb_path.empty()) return core::KbSnapshot();
+  core::KbOpenOptions options;
+  options.create_if_missing = false;
+  auto store = core::KbStore::open(config.kb_path, options);
+  if (!store) return store.error().as_error().within("kb_path");
+  auto snap = core::KbSnapshot::load(**store);
+  if (!snap) return snap.error().as_error().within("kb_path");
+  return std::move(snap).value();
+}
+
+// Where an evaluation writes.
+struct OutDir {
+  std::string path;
+  bool temp = false;  // made for this evaluation and removed with it
+};
+
+// The output folder: out_dir (created when missing), or a temporary one without it.
+core::Result<OutDir> make_out_dir(const EvalConfig& config) {
+  if (config.out_dir.empty()) {
+    auto dir = make_temp_dir();
+    if (!dir) return dir.error();
+    return OutDir{*dir, true};
+  }
+  std::error_code ec;
+  fs::create_directories(config.out_dir, ec);
+  if (ec) return core::Error{config.out_dir, "cannot create the output folder: " + ec.message()};
+  return OutDir{config.out_dir, false};
+}
+
+// How a run ended; `error` is empty unless it failed.
+struct RunEnd {
+  EvalState state = EvalState::Finished;
+  std::string error;
+};
+
+RunEnd failed(std::string message) {
+  return {EvalState::Failed, std::move(message)};
+}
+
+// What a run holds open from preparation to its end. It closes only after finish(), in
+// reverse order (the pool's snapshot, the base, the worlds, the factory).
+struct RunResources {
+  std::shared_ptr<RunFactory> factory;
+  std::unique_ptr<WorldCache> worlds;
+  std::vector<core::EvalEpisode> mine;   // this shard's episodes
+  std::unique_ptr<core::KbStore> store;  // the evaluation's own base
+  PoolSpec pool;
+};
+
 }  // namespace
 
 core::Result<core::EpisodeSet> sample_episode_set(const EvalConfig& config, int threads) {
@@ -186,7 +255,9 @@ struct Evaluation::State {
   mutable std::mutex mu;  // guards everything below
   std::condition_variable finished_cv;
   bool over = false;
-  std::string state = "running", phase = "preparing", error;
+  EvalState state = EvalState::Running;
+  EvalPhase phase = EvalPhase::Preparing;
+  std::string error;
   int round = 0;
   std::map<int64_t, core::EpisodeResult> results;
   WritesByEpisode writes;
@@ -199,18 +270,37 @@ struct Evaluation::State {
   core::Json cell_seeds = core::Json::object();
   PoolStats pool;
   std::string started_at, finished_at;
-  Clock::time_point t_start = Clock::now(), t_running;
+  core::SteadyClock::time_point t_start = core::SteadyClock::now(), t_running;
   double sampling_s = 0;
   bool running_started = false;
   long session_done = 0;
   double nsr_sum = 0, spl_sum = 0, ssr_sum = 0;
   std::FILE* results_file = nullptr;
   std::unique_ptr<KbWritesLog> writes_log;
+  std::string sink_error;  // the first result of a pool run that could not be saved
 
   std::atomic<bool> cancel{false};
 
   SummaryInputs summary_inputs() const;    // mu held
   void add_result(core::EpisodeResult r);  // mu held
+
+  // start()'s checks of the output folder, for a resume or a fresh run.
+  core::Status resume_previous();
+  core::Status begin_fresh();
+
+  // The background run's steps, in order; each error ends the run as failed.
+  RunEnd run_steps(RunResources& run);
+  core::Status prepare(RunResources& run);
+  core::Result<core::EpisodeSet> draw_episodes(WorldCache& worlds);
+  core::Status take_episodes(RunResources& run, const core::EpisodeSet& set,
+                             core::SteadyClock::time_point t_sampling);
+  core::Status open_outputs(RunResources& run);
+  std::optional<RunEnd> run_round(RunResources& run, int this_round);
+  std::optional<RunEnd> run_pending(RunResources& run,
+                                    const std::vector<core::EvalEpisode>& pending);
+  void record_result(core::EpisodeResult r, std::vector<core::KbEntry> entries);
+  void set_phase(EvalPhase next, int round_number = 0);
+  void finish(const RunEnd& end);
 };
 
 void Evaluation::State::add_result(core::EpisodeResult r) {
@@ -226,99 +316,85 @@ core::Result<std::unique_ptr<Evaluation>> Evaluation::start(EvalConfig config) {
   s->started_at = utc_now();
 
   if (!config.episodes_file.empty()) {
-    auto set = core::read_episode_set(config.episodes_file);
-    if (!set) return set.error();
-    int max_round = 1;
-    for (const core::EvalEpisode& e : set->episodes) max_round = std::max(max_round, e.round);
-    if (config.reflection_rounds > 0 && config.reflection_rounds != max_round)
-      return core::Error{"reflection_rounds", std::to_string(config.reflection_rounds) +
-                                                  " rounds asked for, but " + config.episodes_file +
-                                                  " holds " + std::to_string(max_round)};
-    if (config.shard_count > 1 && max_round > 1)
-      return core::Error{"shard_count",
-                         "the episodes file holds reflection rounds, which cannot be sharded"};
-    if (config.reflection_rounds == 0 && max_round > 1) config.reflection_rounds = max_round;
-    s->given = std::move(set).value();
+    auto given = read_given_episodes(config);
+    if (!given) return given.error();
+    if (config.reflection_rounds == 0 && given->rounds > 1)
+      config.reflection_rounds = given->rounds;
+    s->given = std::move(given->set);
   } else {
     auto splits = load_splits(config);
     if (!splits) return splits.error();
     s->splits = std::move(splits).value();
   }
-
-  // The knowledge base the episodes start from.
-  core::KbSnapshot source;
-  if (!config.kb_path.empty()) {
-    core::KbOpenOptions options;
-    options.create_if_missing = false;
-    auto store = core::KbStore::open(config.kb_path, options);
-    if (!store) return store.error().as_error().within("kb_path");
-    auto snap = core::KbSnapshot::load(**store);
-    if (!snap) return snap.error().as_error().within("kb_path");
-    source = std::move(snap).value();
-  }
-  s->source_fingerprint = source.fingerprint();
-  s->source_entries = source.size();
-
-  // The output folder: fresh, or the one being resumed.
-  if (config.out_dir.empty()) {
-    auto dir = make_temp_dir();
-    if (!dir) return dir.error();
-    s->out_dir = *dir;
-    s->temp_out = true;
-  } else {
-    s->out_dir = config.out_dir;
-    std::error_code ec;
-    fs::create_directories(s->out_dir, ec);
-    if (ec) return core::Error{s->out_dir, "cannot create the output folder: " + ec.message()};
-  }
-  const std::string results_path = s->out_dir + "/results.jsonl";
-  const std::string eval_path = s->out_dir + "/eval.json";
-  const core::Json config_json = eval_config_to_json(config);
-  if (config.resume) {
-    if (!fs::exists(eval_path))
-      return core::Error{eval_path, "nothing to resume: the folder holds no evaluation"};
-    auto previous = core::read_json_file(eval_path);
-    if (!previous) return previous.error();
-    if (!previous->contains("config")) return core::Error{eval_path, "missing \"config\""};
-    if (auto key = first_difference((*previous)["config"], config_json))
-      return core::Error{"resume", "\"" + *key + "\" differs from the run being resumed (" +
-                                       eval_path + "): resume with the same settings"};
-    if (previous->value("kb_fingerprint", std::string()) != s->source_fingerprint)
-      return core::Error{"resume",
-                         "the knowledge base " + config.kb_path + " changed since the run began"};
-    if (fs::exists(results_path)) {
-      auto done = core::read_results_jsonl(results_path);
-      if (!done) return done.error();
-      auto merged = core::merge_results(std::move(done).value());
-      if (!merged) return merged.error().within(results_path);
-      s->resumed = std::move(merged).value();
-      // A kill inside a write leaves a torn last line; appending after it would glue the
-      // next result onto it and make the file unreadable at the next resume.
-      if (auto w = write_results_jsonl(results_path, s->resumed); !w) return w.error();
-    }
-    auto writes = read_kb_writes(s->out_dir + "/kb_writes.jsonl");
-    if (!writes) return writes.error();
-    s->resumed_writes = std::move(writes).value();
-    if (!s->given && fs::exists(s->out_dir + "/episodes.json")) {
-      auto set = core::read_episode_set(s->out_dir + "/episodes.json");
-      if (!set) return set.error();
-      s->given = std::move(set).value();
-    }
-  } else {
-    if (file_has_content(results_path))
-      return core::Error{
-          results_path,
-          "already holds results: pass --resume to continue them, or choose another --out"};
-    for (const char* stale : {"/kb_writes.jsonl", "/results.jsonl"}) fs::remove(s->out_dir + stale);
-    const core::Json eval = {{"config", config_json},
-                             {"kb_fingerprint", s->source_fingerprint},
-                             {"started_at", s->started_at}};
-    if (auto w = write_text_atomically(eval_path, eval.dump(2) + "\n"); !w) return w.error();
-  }
   s->config = std::move(config);
+
+  auto source = load_source_kb(s->config);
+  if (!source) return source.error();
+  s->source_fingerprint = source->fingerprint();
+  s->source_entries = source->size();
+
+  auto out = make_out_dir(s->config);
+  if (!out) return out.error();
+  s->out_dir = out->path;
+  s->temp_out = out->temp;
+  if (auto ok = s->config.resume ? s->resume_previous() : s->begin_fresh(); !ok) return ok.error();
+
   std::unique_ptr<Evaluation> e(new Evaluation(std::move(s)));
   e->worker_ = std::thread([raw = e.get()] { raw->run(); });
   return e;
+}
+
+// The folder's eval.json must describe this run; its results (rewritten without a torn
+// last line), logged writes and episodes carry on.
+core::Status Evaluation::State::resume_previous() {
+  const std::string results_path = out_dir + "/results.jsonl";
+  const std::string eval_path = out_dir + "/eval.json";
+  if (!fs::exists(eval_path))
+    return core::Error{eval_path, "nothing to resume: the folder holds no evaluation"};
+  auto previous = core::read_json_file(eval_path);
+  if (!previous) return previous.error();
+  if (!previous->contains("config")) return core::Error{eval_path, "missing \"config\""};
+  if (auto key = first_difference((*previous)["config"], eval_config_to_json(config)))
+    return core::Error{"resume", "\"" + *key + "\" differs from the run being resumed (" +
+                                     eval_path + "): resume with the same settings"};
+  if (previous->value("kb_fingerprint", std::string()) != source_fingerprint)
+    return core::Error{"resume",
+                       "the knowledge base " + config.kb_path + " changed since the run began"};
+  if (fs::exists(results_path)) {
+    auto done = core::read_results_jsonl(results_path);
+    if (!done) return done.error();
+    auto merged = core::merge_results(std::move(done).value());
+    if (!merged) return merged.error().within(results_path);
+    resumed = std::move(merged).value();
+    // A kill inside a write leaves a torn last line; appending after it would glue the
+    // next result onto it and make the file unreadable at the next resume.
+    if (auto w = write_results_jsonl(results_path, resumed); !w) return w.error();
+  }
+  auto logged = read_kb_writes(out_dir + "/kb_writes.jsonl");
+  if (!logged) return logged.error();
+  resumed_writes = std::move(logged).value();
+  if (!given && fs::exists(out_dir + "/episodes.json")) {
+    auto set = core::read_episode_set(out_dir + "/episodes.json");
+    if (!set) return set.error();
+    given = std::move(set).value();
+  }
+  return core::Ok{};
+}
+
+// A folder that holds results needs resume; otherwise stale logs go and eval.json is written.
+core::Status Evaluation::State::begin_fresh() {
+  const std::string results_path = out_dir + "/results.jsonl";
+  if (file_has_content(results_path))
+    return core::Error{
+        results_path,
+        "already holds results: pass --resume to continue them, or choose another --out"};
+  for (const char* stale : {"/kb_writes.jsonl", "/results.jsonl"}) fs::remove(out_dir + stale);
+  const core::Json eval = {{"config", eval_config_to_json(config)},
+                           {"kb_fingerprint", source_fingerprint},
+                           {"started_at", started_at}};
+  if (auto w = write_text_atomically(out_dir + "/eval.json", eval.dump(2) + "\n"); !w)
+    return w.error();
+  return core::Ok{};
 }
 
 Evaluation::Evaluation(std::unique_ptr<State> state) : s_(std::move(state)) {}
@@ -336,187 +412,231 @@ Evaluation::~Evaluation() {
 
 // [2] -----------------------------------------------------------------------------------
 
+// Every end of the run, an exception's too, goes through finish() and then closes the run's
+// resources before `over` is set: wait() must return only once the evaluation's knowledge
+// base is closed and no file is touched again.
 void Evaluation::run() {
   State& s = *s_;
-  const EvalConfig& c = s.config;
-  auto set_phase = [&](const char* phase, int round = 0) {
-    std::lock_guard lock(s.mu);
-    s.phase = phase;
-    if (round) s.round = round;
-  };
-  auto finish = [&](const std::string& state, const std::string& error) {
-    std::vector<core::EpisodeResult> results;
-    {
-      std::lock_guard lock(s.mu);
-      s.state = state;
-      s.error = error;
-      s.phase = "";
-      s.finished_at = utc_now();
-      if (s.results_file) std::fclose(s.results_file), s.results_file = nullptr;
-      for (const auto& [_, r] : s.results) results.push_back(r);
-    }
-    // Only the worker writes these files, so they need no lock once results are copied.
-    if (!s.temp_out || state == "finished") {
-      if (!results.empty()) write_results_jsonl(s.out_dir + "/results.jsonl", results);
-      SummaryInputs in;
-      {
-        std::lock_guard lock(s.mu);
-        in = s.summary_inputs();
-      }
-      write_summary_files(s.out_dir, in);
-      const core::EvalMetrics m = core::aggregate(in.results);
-      if (m.rounds.size() > 1 || c.reflection_rounds > 0)
-        core::write_png(plot_reflection_rounds(m.rounds, eval_label(c)),
-                        s.out_dir + "/reflection.png");
-    }
-  };
-
-  // The body is a lambda so that its early returns still reach the end below: wait() must
-  // return only once the evaluation's knowledge base is closed and no file is touched again.
   try {
-    [&] {
-      // Preparation: the asset resolver and meshes, and the matcher trained once up front so
-      // that training errors show before any episode and training time is not in the rates.
-      RunFactorySpec fspec;
-      fspec.asset_db = c.asset_db;
-      fspec.mesh_models = !c.primitives;
-      auto factory = RunFactory::create(fspec);
-      if (!factory) return finish("failed", factory.error().message());
-      core::AgentConfig agent = c.agent;
-      agent.train_instructions = effective_train_instructions(c);
-      if (agent.agent == "cogddn")
-        if (auto m = core::shared_matcher(agent.train_instructions); !m)
-          return finish("failed", m.error().message());
-
-      // The episodes.
-      set_phase("sampling");
-      const auto t_sampling = Clock::now();
-      WorldCache worlds((*factory)->assets());
-      core::EpisodeSet set;
-      if (s.given) {
-        set = *s.given;
-      } else {
-        auto sampled = sample_all(c, s.splits, worlds, c.jobs);
-        if (!sampled) return finish("failed", sampled.error().message());
-        set = std::move(sampled).value();
-      }
-      if (auto w = core::write_episode_set(set, s.out_dir + "/episodes.json"); !w)
-        return finish("failed", w.error().message());
-      if (!c.episodes_out.empty())
-        if (auto w = core::write_episode_set(set, c.episodes_out); !w)
-          return finish("failed", w.error().message());
-      std::vector<core::EvalEpisode> mine;
-      for (const core::EvalEpisode& e : set.episodes)
-        if (e.index % c.shard_count == c.shard_index) mine.push_back(e);
-      std::map<int64_t, const core::EvalEpisode*> by_index;
-      for (const core::EvalEpisode& e : mine) by_index[e.index] = &e;
-      for (const core::EpisodeResult& r : s.resumed) {
-        auto it = by_index.find(r.episode.index);
-        if (it == by_index.end() || it->second->spec.id != r.episode.spec.id)
-          return finish("failed", "results.jsonl: episode " + r.episode.spec.id +
-                                      " is not one of this evaluation's");
-      }
-      {
-        std::lock_guard lock(s.mu);
-        s.episodes = mine;
-        s.total = long(mine.size());
-        s.rejected = set.rejected;
-        s.cell_seeds = set.sampling.value("cell_seeds", core::Json::object());
-        s.sampling_s = seconds_since(t_sampling);
-        for (const core::EpisodeResult& r : s.resumed) s.add_result(r);
-        s.writes = s.resumed_writes;
-      }
-
-      // The evaluation's own knowledge base and the append-only logs.
-      auto store = open_eval_kb(c.kb_path, s.out_dir + "/kb.sqlite");
-      if (!store) return finish("failed", store.error().message());
-      auto log = KbWritesLog::open(s.out_dir + "/kb_writes.jsonl");
-      if (!log) return finish("failed", log.error().message());
-      s.writes_log = std::move(log).value();
-      s.results_file = std::fopen((s.out_dir + "/results.jsonl").c_str(), "ab");
-      if (!s.results_file)
-        return finish("failed", s.out_dir + "/results.jsonl: cannot open for appending");
-
-      PoolSpec pool;
-      pool.jobs = c.jobs;
-      pool.agent = agent;
-      pool.meshes = (*factory)->meshes();
-      pool.camera = (*factory)->spec().camera;
-      std::string sink_error;
-      auto sink = [&](core::EpisodeResult r, std::vector<core::KbEntry> entries) {
-        const int64_t index = r.episode.index;
-        // Logged even when empty: a later line replaces an earlier one of a run cut short.
-        auto logged = s.writes_log->append(index, r.episode.round, entries);
-        const std::string line = core::json_text(core::episode_result_to_json(r)) + "\n";
-        std::lock_guard lock(s.mu);
-        if (!logged && sink_error.empty()) sink_error = logged.error().message();
-        if (std::fwrite(line.data(), 1, line.size(), s.results_file) != line.size() ||
-            std::fflush(s.results_file) != 0)
-          if (sink_error.empty()) sink_error = s.out_dir + "/results.jsonl: cannot append";
-        s.writes[index] = {r.episode.round, std::move(entries)};
-        s.add_result(std::move(r));
-        s.session_done++;
-      };
-
-      for (int round = 1; round <= eval_rounds(c); ++round) {
-        std::vector<core::EvalEpisode> pending;
-        std::vector<int64_t> indices;
-        for (const core::EvalEpisode& e : mine) {
-          if (e.round != round) continue;
-          indices.push_back(e.index);
-          std::lock_guard lock(s.mu);
-          if (!s.results.count(e.index)) pending.push_back(e);
-        }
-        auto snap = core::KbSnapshot::load(**store);
-        if (!snap) return finish("failed", snap.error().message());
-        pool.kb = std::move(snap).value();
-        {
-          std::lock_guard lock(s.mu);
-          s.kb_rounds.push_back({{"round", round},
-                                 {"fingerprint", pool.kb.fingerprint()},
-                                 {"entries", pool.kb.size()}});
-          s.phase = "running";
-          s.round = round;
-          if (!s.running_started) s.running_started = true, s.t_running = Clock::now();
-        }
-        if (!pending.empty()) {
-          auto stats = run_episode_pool(pending, pool, worlds, sink, s.cancel);
-          {
-            std::lock_guard lock(s.mu);
-            if (stats) {
-              if (!stats->gl_renderer.empty()) s.gl_renderer = stats->gl_renderer;
-              s.pool.renderers_built += stats->renderers_built;
-              s.pool.renderer_build_ms += stats->renderer_build_ms;
-              s.pool.episode_ms += stats->episode_ms;
-              s.pool.episodes_run += stats->episodes_run;
-            }
-          }
-          if (!stats) return finish("failed", stats.error().message());
-          if (!sink_error.empty()) return finish("failed", sink_error);
-          if (s.cancel) return finish("cancelled", "");
-        }
-        set_phase("merging", round);
-        WritesByEpisode writes;
-        {
-          std::lock_guard lock(s.mu);
-          writes = s.writes;
-        }
-        if (auto m = merge_logged_writes(**store, writes, indices); !m)
-          return finish("failed", m.error().message());
-      }
-      auto count = (*store)->count();
-      {
-        std::lock_guard lock(s.mu);
-        s.kb_entries_after = count ? long(*count) : -1;
-      }
-      finish("finished", "");
-    }();
+    RunResources resources;
+    s.finish(s.run_steps(resources));
   } catch (const std::exception& e) {
-    finish("failed", std::string("internal error: ") + e.what());
+    s.finish(failed(std::string("internal error: ") + e.what()));
   }
   std::lock_guard lock(s.mu);
   s.over = true;
   s.finished_cv.notify_all();
+}
+
+// Preparation, the episodes, the outputs, then the rounds; the value says how the run ended.
+RunEnd Evaluation::State::run_steps(RunResources& run) {
+  if (auto ok = prepare(run); !ok) return failed(ok.error().message());
+
+  // The episodes.
+  set_phase(EvalPhase::Sampling);
+  const auto t_sampling = core::SteadyClock::now();
+  run.worlds = std::make_unique<WorldCache>(run.factory->assets());
+  auto set = draw_episodes(*run.worlds);
+  if (!set) return failed(set.error().message());
+  if (auto ok = take_episodes(run, *set, t_sampling); !ok) return failed(ok.error().message());
+
+  if (auto ok = open_outputs(run); !ok) return failed(ok.error().message());
+  for (int this_round = 1; this_round <= eval_rounds(config); ++this_round)
+    if (std::optional<RunEnd> end = run_round(run, this_round)) return *end;
+  auto count = run.store->count();
+  {
+    std::lock_guard lock(mu);
+    kb_entries_after = count ? long(*count) : -1;
+  }
+  return {EvalState::Finished, ""};
+}
+
+// Preparation: the asset resolver and meshes, and the matcher trained once up front so
+// that training errors show before any episode and training time is not in the rates.
+core::Status Evaluation::State::prepare(RunResources& run) {
+  RunFactorySpec fspec;
+  fspec.asset_db = config.asset_db;
+  fspec.mesh_models = !config.primitives;
+  auto factory = RunFactory::create(fspec);
+  if (!factory) return factory.error();
+  run.factory = std::move(factory).value();
+  core::AgentConfig& agent = run.pool.agent;
+  agent = config.agent;
+  agent.train_instructions = effective_train_instructions(config);
+  if (agent.agent == "cogddn")
+    if (auto m = core::shared_matcher(agent.train_instructions); !m) return m.error();
+  run.pool.jobs = config.jobs;
+  run.pool.meshes = run.factory->meshes();
+  run.pool.camera = run.factory->spec().camera;
+  return core::Ok{};
+}
+
+// The episodes given (a file, or the run being resumed) or drawn now, written to
+// out_dir/episodes.json and to episodes_out.
+core::Result<core::EpisodeSet> Evaluation::State::draw_episodes(WorldCache& worlds) {
+  core::EpisodeSet set;
+  if (given) {
+    set = *given;
+  } else {
+    auto sampled = sample_all(config, splits, worlds, config.jobs);
+    if (!sampled) return sampled.error();
+    set = std::move(sampled).value();
+  }
+  if (auto w = core::write_episode_set(set, out_dir + "/episodes.json"); !w) return w.error();
+  if (!config.episodes_out.empty())
+    if (auto w = core::write_episode_set(set, config.episodes_out); !w) return w.error();
+  return set;
+}
+
+// This shard's episodes of `set`, which must hold every resumed result's; progress starts
+// from the resumed results.
+core::Status Evaluation::State::take_episodes(RunResources& run, const core::EpisodeSet& set,
+                                              core::SteadyClock::time_point t_sampling) {
+  for (const core::EvalEpisode& e : set.episodes)
+    if (e.index % config.shard_count == config.shard_index) run.mine.push_back(e);
+  std::map<int64_t, const core::EvalEpisode*> by_index;
+  for (const core::EvalEpisode& e : run.mine) by_index[e.index] = &e;
+  for (const core::EpisodeResult& r : resumed) {
+    auto it = by_index.find(r.episode.index);
+    if (it == by_index.end() || it->second->spec.id != r.episode.spec.id)
+      return core::Error{"results.jsonl",
+                         "episode " + r.episode.spec.id + " is not one of this evaluation's"};
+  }
+  std::lock_guard lock(mu);
+  episodes = run.mine;
+  total = long(run.mine.size());
+  rejected = set.rejected;
+  cell_seeds = set.sampling.value("cell_seeds", core::Json::object());
+  sampling_s = core::ms_since(t_sampling) / 1000;
+  for (const core::EpisodeResult& r : resumed) add_result(r);
+  writes = resumed_writes;
+  return core::Ok{};
+}
+
+// The evaluation's own knowledge base and the append-only logs.
+core::Status Evaluation::State::open_outputs(RunResources& run) {
+  auto store = open_eval_kb(config.kb_path, out_dir + "/kb.sqlite");
+  if (!store) return store.error();
+  run.store = std::move(store).value();
+  auto log = KbWritesLog::open(out_dir + "/kb_writes.jsonl");
+  if (!log) return log.error();
+  writes_log = std::move(log).value();
+  results_file = std::fopen((out_dir + "/results.jsonl").c_str(), "ab");
+  if (!results_file) return core::Error{out_dir + "/results.jsonl", "cannot open for appending"};
+  return core::Ok{};
+}
+
+// One round: its pending episodes run over the base as the round began, then their writes
+// are merged in episode order. A value when the run ends in this round.
+std::optional<RunEnd> Evaluation::State::run_round(RunResources& run, int this_round) {
+  std::vector<core::EvalEpisode> pending;
+  std::vector<int64_t> indices;
+  for (const core::EvalEpisode& e : run.mine) {
+    if (e.round != this_round) continue;
+    indices.push_back(e.index);
+    std::lock_guard lock(mu);
+    if (!results.count(e.index)) pending.push_back(e);
+  }
+  auto snap = core::KbSnapshot::load(*run.store);
+  if (!snap) return failed(snap.error().message());
+  run.pool.kb = std::move(snap).value();
+  {
+    std::lock_guard lock(mu);
+    kb_rounds.push_back({{"round", this_round},
+                         {"fingerprint", run.pool.kb.fingerprint()},
+                         {"entries", run.pool.kb.size()}});
+    phase = EvalPhase::Running;
+    round = this_round;
+    if (!running_started) running_started = true, t_running = core::SteadyClock::now();
+  }
+  if (!pending.empty())
+    if (std::optional<RunEnd> end = run_pending(run, pending)) return end;
+  set_phase(EvalPhase::Merging, this_round);
+  WritesByEpisode logged;
+  {
+    std::lock_guard lock(mu);
+    logged = writes;
+  }
+  if (auto m = merge_logged_writes(*run.store, logged, indices); !m)
+    return failed(m.error().message());
+  return std::nullopt;
+}
+
+// Runs `pending` on the pool and adds up what it measured. A value when the run ends here:
+// the pool failed, a result could not be saved, or the run was cancelled.
+std::optional<RunEnd> Evaluation::State::run_pending(
+    RunResources& run, const std::vector<core::EvalEpisode>& pending) {
+  auto sink = [this](core::EpisodeResult r, std::vector<core::KbEntry> entries) {
+    record_result(std::move(r), std::move(entries));
+  };
+  auto stats = run_episode_pool(pending, run.pool, *run.worlds, sink, cancel);
+  std::string sink_failure;
+  {
+    std::lock_guard lock(mu);
+    if (stats) {
+      if (!stats->gl_renderer.empty()) gl_renderer = stats->gl_renderer;
+      pool.renderers_built += stats->renderers_built;
+      pool.renderer_build_ms += stats->renderer_build_ms;
+      pool.episode_ms += stats->episode_ms;
+      pool.episodes_run += stats->episodes_run;
+    }
+    sink_failure = sink_error;
+  }
+  if (!stats) return failed(stats.error().message());
+  if (!sink_failure.empty()) return failed(sink_failure);
+  if (cancel) return RunEnd{EvalState::Cancelled, ""};
+  return std::nullopt;
+}
+
+// The pool's sink, on its worker threads: appends the result to results.jsonl and its
+// writes to kb_writes.jsonl, keeping the first failure in sink_error.
+void Evaluation::State::record_result(core::EpisodeResult r, std::vector<core::KbEntry> entries) {
+  const int64_t index = r.episode.index;
+  // Logged even when empty: a later line replaces an earlier one of a run cut short.
+  auto logged = writes_log->append(index, r.episode.round, entries);
+  const std::string line = core::json_text(core::episode_result_to_json(r)) + "\n";
+  std::lock_guard lock(mu);
+  if (!logged && sink_error.empty()) sink_error = logged.error().message();
+  if (std::fwrite(line.data(), 1, line.size(), results_file) != line.size() ||
+      std::fflush(results_file) != 0)
+    if (sink_error.empty()) sink_error = out_dir + "/results.jsonl: cannot append";
+  writes[index] = {r.episode.round, std::move(entries)};
+  add_result(std::move(r));
+  session_done++;
+}
+
+void Evaluation::State::set_phase(EvalPhase next, int round_number) {
+  std::lock_guard lock(mu);
+  phase = next;
+  if (round_number) round = round_number;
+}
+
+// Records how the run ended, then writes results.jsonl in episode order, the summary files
+// and the reflection plot (into a temporary folder only when finished).
+void Evaluation::State::finish(const RunEnd& end) {
+  std::vector<core::EpisodeResult> done;
+  {
+    std::lock_guard lock(mu);
+    state = end.state;
+    error = end.error;
+    phase = EvalPhase::None;
+    finished_at = utc_now();
+    if (results_file) std::fclose(results_file), results_file = nullptr;
+    for (const auto& [_, r] : results) done.push_back(r);
+  }
+  if (temp_out && end.state != EvalState::Finished) return;
+  // Only the worker writes these files, so they need no lock once results are copied.
+  if (!done.empty()) write_results_jsonl(out_dir + "/results.jsonl", done);
+  SummaryInputs in;
+  {
+    std::lock_guard lock(mu);
+    in = summary_inputs();
+  }
+  write_summary_files(out_dir, in);
+  const core::EvalMetrics m = core::aggregate(in.results);
+  if (m.rounds.size() > 1 || config.reflection_rounds > 0)
+    core::write_png(plot_reflection_rounds(m.rounds, eval_label(config)),
+                    out_dir + "/reflection.png");
 }
 
 // [3] -----------------------------------------------------------------------------------
@@ -537,12 +657,11 @@ SummaryInputs Evaluation::State::summary_inputs() const {
            {"file", temp_out ? "" : out_dir + "/kb.sqlite"},
            {"rounds", kb_rounds}};
   if (kb_entries_after >= 0) in.kb["entries_after"] = kb_entries_after;
-  const double running_s =
-      running_started ? std::chrono::duration<double>(Clock::now() - t_running).count() : 0;
+  const double running_s = running_started ? core::ms_since(t_running) / 1000 : 0;
   in.timing = {
       {"started_at", started_at},
       {"finished_at", finished_at},
-      {"wall_s", std::chrono::duration<double>(Clock::now() - t_start).count()},
+      {"wall_s", core::ms_since(t_start) / 1000},
       {"sampling_s", sampling_s},
       {"running_s", running_s},
       {"jobs", config.jobs},
@@ -576,7 +695,7 @@ EvalProgress Evaluation::progress() const {
     p.ssr = s_->ssr_sum / p.done;
   }
   if (s_->running_started && s_->session_done > 0) {
-    const double t = std::chrono::duration<double>(Clock::now() - s_->t_running).count();
+    const double t = core::ms_since(s_->t_running) / 1000;
     p.episodes_per_s = t > 0 ? double(s_->session_done) / t : 0;
     if (p.episodes_per_s > 0) p.eta_s = double(std::max(0, p.total - p.done)) / p.episodes_per_s;
   }

@@ -21,16 +21,17 @@
 #include "core/eval/aggregate.h"
 #include "core/eval/episodes_file.h"
 #include "sim/eval/eval_config.h"
+#include "sim/eval/eval_state.h"
 
 namespace cogddn::sim {
 
 struct EvalProgress {
-  std::string state;  // running | finished | cancelled | failed
+  EvalState state = EvalState::Running;  // never Partial
   int done = 0, total = 0;
   double episodes_per_s = 0, eta_s = 0;
   double nsr = 0, spl = 0, ssr = 0;  // over the episodes done so far
   std::string error;
-  std::string phase;  // preparing | sampling | running | merging | "" when over
+  EvalPhase phase = EvalPhase::Preparing;  // None once over
   int round = 0, rounds = 1;
 };
 

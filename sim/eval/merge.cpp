@@ -64,7 +64,7 @@ core::Result<MergeOutcome> merge_shards(const MergeSpec& spec) {
   in.results = std::move(merged).value();
   in.total_episodes = long(first.episodes.size());
   out.complete = long(in.results.size()) >= in.total_episodes;
-  in.state = out.complete ? "finished" : "partial";
+  in.state = out.complete ? EvalState::Finished : EvalState::Partial;
   if (fs::exists(first.dir + "/episodes.json")) {
     auto set = core::read_episode_set(first.dir + "/episodes.json");
     if (!set) return set.error();

@@ -4,11 +4,11 @@
 
 #include <array>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <thread>
 
 #include "core/catalog/category_table.h"
+#include "core/common/clock.h"
 #include "sim/house/generator.h"
 #include "sim/render/osmesa_context.h"
 
@@ -63,12 +63,7 @@ core::Json build_provenance() {
 }
 
 std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
+  return core::utc_text(core::unix_ms(), "%Y-%m-%dT%H:%M:%SZ");
 }
 
 }  // namespace cogddn::sim

@@ -59,8 +59,8 @@ core::Json make_summary(const SummaryInputs& in) {
       {"label", row.method},
       {"modality", row.modality},
       {"memory", row.memory},
-      {"state", in.state},
-      {"complete", in.state == "finished" && long(in.results.size()) >= in.total_episodes},
+      {"state", eval_state_name(in.state)},
+      {"complete", in.state == EvalState::Finished && long(in.results.size()) >= in.total_episodes},
       {"episodes", long(in.results.size())},
       {"total_episodes", in.total_episodes},
       {"shard",
@@ -87,8 +87,9 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
   for (const auto& [cell, _] : m.cells) cells.push_back(cell);
   if (cells.empty()) cells = eval_cells(in.config);
   std::string out = "# Evaluation: " + row.method + "\n\n";
-  out += "State: " + in.state + ", " + std::to_string(in.results.size()) + " of " +
-         std::to_string(in.total_episodes) + " episodes";
+  out += "State: " + std::string(eval_state_name(in.state)) + ", " +
+         std::to_string(in.results.size()) + " of " + std::to_string(in.total_episodes) +
+         " episodes";
   if (in.config.shard_count > 1)
     out += " (shard " + std::to_string(in.config.shard_index) + "/" +
            std::to_string(in.config.shard_count) + ")";

@@ -13,13 +13,14 @@
 #include "core/eval/episodes_file.h"
 #include "core/eval/table_format.h"
 #include "sim/eval/eval_config.h"
+#include "sim/eval/eval_state.h"
 
 namespace cogddn::sim {
 
 struct SummaryInputs {
   EvalConfig config;
   std::vector<core::EpisodeResult> results;  // any order
-  std::string state = "finished";            // running | finished | cancelled | failed
+  EvalState state = EvalState::Finished;     // Partial for a merge that lacks episodes
   long total_episodes = 0;                   // planned for this run (this shard)
   std::map<std::string, core::RejectedDraws> rejected;
   core::Json kb = core::Json::object();          // source path, fingerprint, per-round snapshots

@@ -118,14 +118,15 @@ core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<T
     for (;;) {
       p = (*eval)->progress();
       if (on_progress) on_progress(spec, i + 1, p);
-      if (p.state != "running") break;
+      if (p.state != EvalState::Running) break;
       if (cancel) (*eval)->cancel();
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     (*eval)->wait();
     p = (*eval)->progress();
-    if (p.state == "failed") return core::Error{"row " + spec.key, p.error};
-    if (p.state == "cancelled") return core::Error{"table", "cancelled during row " + spec.key};
+    if (p.state == EvalState::Failed) return core::Error{"row " + spec.key, p.error};
+    if (p.state == EvalState::Cancelled)
+      return core::Error{"table", "cancelled during row " + spec.key};
     const core::Json summary = (*eval)->summary_json();
     const std::vector<core::EpisodeResult> results = (*eval)->results();
     const core::EvalMetrics m = core::aggregate(results);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/common/clock.h"
 #include "core/common/rng.h"
 #include "core/loop/situation_builder.h"
 #include "core/match/instruction_set.h"
@@ -35,7 +36,7 @@ std::vector<const core::Instruction*> instructions_present(const core::Instructi
 
 core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactory& factory, core::KbStore& store,
                                              const ExpertProgress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = core::SteadyClock::now();
   const core::CategoryTable& table = core::CategoryTable::builtin();
   auto set = spec.instructions.empty() ? core::InstructionSet::builtin_seen(table)
                                        : core::InstructionSet::load(spec.instructions, table);
@@ -107,7 +108,7 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
         core::KbEntry e;
         e.source = core::KbSource::Expert;
         e.demand = instruction.text;
-        e.situation = core::make_situation("exploit", fs, obs.pose, t, obstacle);
+        e.situation = core::make_situation(core::KbProcess::Exploit, fs, obs.pose, t, obstacle);
         e.target_position_m = target->box3d.center;
         e.description = note.description;
         e.reasoning = note.reasoning;
@@ -151,7 +152,7 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
     ++report.episodes;
     if (progress) progress(report.episodes, spec.episodes);
   }
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.wall_s = core::ms_since(t0) / 1000;
   return report;
 }
 

@@ -5,8 +5,8 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
-#include <ctime>
 
+#include "core/common/clock.h"
 #include "studio/panels/panels.h"
 #include "studio/panels/style.h"
 
@@ -14,19 +14,31 @@ namespace cogddn::studio {
 
 namespace {
 
-std::string utc_time(int64_t ms) {
-  const std::time_t t = std::time_t(ms / 1000);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &tm);
-  return text;
-}
-
 std::string targets(const core::KbEntry& e) {
   std::string out;
   for (const std::string& c : e.situation.target_categories) out += (out.empty() ? "" : ", ") + c;
   return out.empty() ? "-" : out;
+}
+
+constexpr core::KbSource kSources[] = {core::KbSource::Expert, core::KbSource::Reflection,
+                                       core::KbSource::User};
+constexpr core::KbProcess kProcesses[] = {core::KbProcess::Explore, core::KbProcess::Exploit};
+
+// A combo of `any` then each of `values` by its name; true when the choice changed.
+template <class Enum, size_t N>
+bool filter_combo(const char* id, const char* any, const Enum (&values)[N],
+                  std::string_view (*name_of)(Enum), std::optional<Enum>& choice) {
+  std::string names[N];
+  const char* labels[N + 1] = {any};
+  int index = 0;  // 0 = any, else 1 + the value's place in `values`
+  for (size_t i = 0; i < N; ++i) {
+    names[i] = name_of(values[i]);
+    labels[i + 1] = names[i].c_str();
+    if (choice == values[i]) index = int(i) + 1;
+  }
+  if (!ImGui::Combo(id, &index, labels, int(N + 1))) return false;
+  choice = index == 0 ? std::nullopt : std::optional(values[index - 1]);
+  return true;
 }
 
 bool filters(KbBrowser& b) {
@@ -36,20 +48,12 @@ bool filters(KbBrowser& b) {
       ImGui::InputTextWithHint("##text", "search description, reasoning, demand", &b.filter.text);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110);
-  const char* sources[] = {"any source", "expert", "reflection", "user"};
-  int source = b.filter.source ? int(*b.filter.source) + 1 : 0;
-  if (ImGui::Combo("##source", &source, sources, 4)) {
-    b.filter.source = source == 0 ? std::nullopt : std::optional(core::KbSource(source - 1));
-    changed = true;
-  }
+  changed |=
+      filter_combo("##source", "any source", kSources, core::kb_source_name, b.filter.source);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110);
-  const char* processes[] = {"any process", "explore", "exploit"};
-  int process = b.filter.process ? int(*b.filter.process) + 1 : 0;
-  if (ImGui::Combo("##process", &process, processes, 3)) {
-    b.filter.process = process == 0 ? std::nullopt : std::optional(core::KbProcess(process - 1));
-    changed = true;
-  }
+  changed |=
+      filter_combo("##process", "any process", kProcesses, core::kb_process_name, b.filter.process);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.3f);
   changed |= ImGui::InputTextWithHint("##category", "category", &b.filter.category);
   ImGui::SameLine();
@@ -85,7 +89,7 @@ void table(ViewModel& vm, KbBrowser& b, float height) {
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(std::string(core::kb_source_name(e.source)).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(e.situation.process.c_str());
+    ImGui::TextUnformatted(std::string(core::kb_process_name(e.situation.process)).c_str());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(targets(e).c_str());
     ImGui::TableNextColumn();
@@ -162,7 +166,8 @@ void entry_editor(KbEditor& editor) {
   ImGui::TextColored(
       kTextMuted, "revision %lld  |  %s  |  %s  |  targets %s  |  updated %s UTC",
       static_cast<long long>(e.revision), std::string(core::kb_source_name(e.source)).c_str(),
-      e.situation.process.c_str(), targets(e).c_str(), utc_time(e.updated_ms).c_str());
+      std::string(core::kb_process_name(e.situation.process)).c_str(), targets(e).c_str(),
+      core::utc_text(e.updated_ms).c_str());
   ImGui::TextColored(
       kTextMuted, "demand \"%s\"  |  bearing %+.0f deg, %.2f m  |  episode %s step %d",
       e.demand.c_str(), e.situation.target_bearing_deg, e.situation.target_distance_m,

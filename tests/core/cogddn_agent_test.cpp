@@ -179,7 +179,7 @@ TEST(CogDdnAgent, ReflectionWritesAnEntryThatTheFastPathUsesNextTime) {
   const std::vector<KbEntry> written = agent.take_experiences();
   ASSERT_EQ(written.size(), 1u);
   EXPECT_EQ(written[0].source, KbSource::Reflection);
-  EXPECT_EQ(written[0].situation.process, "exploit");
+  EXPECT_EQ(written[0].situation.process, KbProcess::Exploit);
   EXPECT_EQ(written[0].situation.target_categories, std::vector<std::string>{"Mug"});
 
   // Store it, and meet the same situation again with a fresh agent.

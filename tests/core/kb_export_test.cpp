@@ -47,7 +47,7 @@ class KbExport : public ::testing::Test {
     not_png.frame_path = dir_.file("frames/text.png");  // absolute
     KbEntry explore = sample_kb_entry();
     explore.source = KbSource::Reflection;
-    explore.situation.process = "explore";
+    explore.situation.process = KbProcess::Explore;
     explore.situation.target_categories.clear();
     explore.target_position_m.reset();
     explore.decision = {Action::RotateLeft, Action::MoveAhead, Action::MoveAhead};

@@ -64,7 +64,7 @@ TEST(Situation, FeaturesFollowTheDocumentedLayout) {
 TEST(Situation, DifferentProcessesAreNeverNear) {
   Situation a = exploit_at(0, 1);
   Situation b = a;
-  b.process = "explore";
+  b.process = KbProcess::Explore;
   EXPECT_TRUE(std::isinf(situation_distance(a, b)));
   EXPECT_EQ(situation_distance(a, a), 0.0);
 }
@@ -79,7 +79,7 @@ TEST(Situation, ExploitIsRankedByTargetExploreByFreeSpace) {
   EXPECT_LT(situation_distance(base, other_room), situation_distance(base, turned));
 
   Situation explore = base;
-  explore.process = "explore";
+  explore.process = KbProcess::Explore;
   explore.target_categories.clear();
   Situation explore_bearing = explore;
   explore_bearing.target_bearing_deg = 90;  // carries no weight when exploring
@@ -122,7 +122,7 @@ TEST(RetrievalIndex, MatchesBruteForceOnRandomData) {
     KbEntry e = random_kb_entry(rng, i % 3 ? KbProcess::Exploit : KbProcess::Explore);
     e.id = i + 1;
     auto ptr = std::make_shared<const KbEntry>(e);
-    ASSERT_TRUE(index.upsert(ptr));
+    index.upsert(ptr);
     all.push_back(ptr);
   }
   EXPECT_EQ(index.size(KbProcess::Explore), 1000u);
@@ -176,9 +176,6 @@ TEST(RetrievalIndex, TiesGoToTheSmallerIdWhateverTheInsertionOrder) {
   }
   EXPECT_EQ(ids_of(index.nearest(sample_kb_entry().situation, 3)), (std::vector<int64_t>{1, 3, 5}));
   EXPECT_TRUE(index.nearest(sample_kb_entry().situation, 0).empty());
-  Situation unknown = sample_kb_entry().situation;
-  unknown.process = "dream";
-  EXPECT_TRUE(index.nearest(unknown, 3).empty());
 }
 
 // ---------------------------------------------------------------------------------------

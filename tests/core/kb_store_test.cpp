@@ -109,18 +109,12 @@ TEST(KbStore, KeepsAGivenCreationTime) {
 TEST(KbStore, RefusesInvalidEntriesNamingTheField) {
   TempDir dir;
   auto store = open_store(dir.file("kb.sqlite"));
-  KbEntry bad_process = sample_kb_entry();
-  bad_process.situation.process = "wander";
-  auto r1 = store->insert(bad_process);
-  ASSERT_FALSE(r1);
-  EXPECT_EQ(r1.error().kind, KbErrorKind::Invalid);
-  EXPECT_EQ(r1.error().where, "situation.process");
-
   KbEntry no_decision = sample_kb_entry();
   no_decision.decision.clear();
-  auto r2 = store->insert(no_decision);
-  ASSERT_FALSE(r2);
-  EXPECT_EQ(r2.error().where, "decision");
+  auto r1 = store->insert(no_decision);
+  ASSERT_FALSE(r1);
+  EXPECT_EQ(r1.error().kind, KbErrorKind::Invalid);
+  EXPECT_EQ(r1.error().where, "decision");
 
   KbEntry no_target = sample_kb_entry();
   no_target.situation.target_categories.clear();
@@ -204,14 +198,14 @@ TEST(KbStore, BatchInsertIsOneTransactionInOrder) {
   auto store = open_store(dir.file("kb.sqlite"));
   std::vector<KbEntry> batch(5, sample_kb_entry());
   for (size_t i = 0; i < batch.size(); ++i) batch[i].step = int(i);
-  batch[3].situation.process = "bogus";
+  batch[3].situation.horizon_deg = 120;
   auto refused = store->insert_batch(batch);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().kind, KbErrorKind::Invalid);
-  EXPECT_EQ(refused.error().where, "batch item 3: situation.process");
+  EXPECT_EQ(refused.error().where, "batch item 3: situation.horizon_deg");
   EXPECT_EQ(*store->count(), 0);
 
-  batch[3].situation.process = "exploit";
+  batch[3].situation.horizon_deg = batch[2].situation.horizon_deg;
   auto ids = store->insert_batch(batch);
   ASSERT_TRUE(ids) << ids.error().message();
   ASSERT_EQ(ids->size(), 5u);
@@ -449,6 +443,19 @@ TEST(KbStoreFiles, ForeignSqliteDatabaseIsRefused) {
   EXPECT_NE(r.error().what.find("not a CogDDN knowledge base"), std::string::npos);
 }
 
+TEST(KbStoreFiles, UnknownProcessInTheFileIsAClearError) {
+  TempDir dir;
+  const std::string path = dir.file("kb.sqlite");
+  auto store = open_store(path);
+  const int64_t id = store->insert(sample_kb_entry())->id;
+  RawDb(path).exec("UPDATE kb_entries SET process = 'wander'");
+  auto r = store->get(id);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, KbErrorKind::Io);
+  EXPECT_EQ(r.error().where, "entry " + std::to_string(id) + ": process");
+  EXPECT_NE(r.error().what.find("\"wander\""), std::string::npos) << r.error().message();
+}
+
 TEST(KbStoreFiles, IntegrityCheckPassesOnAHealthyFile) {
   TempDir dir;
   auto store = open_store(dir.file("kb.sqlite"));
@@ -591,6 +598,12 @@ TEST(KbEntryJson, ErrorsNameThePath) {
   j = kb_entry_to_json(sample_kb_entry());
   j["situation"]["free_ahead_m"] = {1, 2, 3};
   EXPECT_EQ(kb_entry_from_json(j).error().where, "situation.free_ahead_m");
+  j = kb_entry_to_json(sample_kb_entry());
+  j["situation"]["process"] = "wander";
+  r = kb_entry_from_json(j);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().where, "situation.process");
+  EXPECT_EQ(r.error().what, "\"wander\" is not \"explore\" or \"exploit\"");
   j = kb_entry_to_json(sample_kb_entry());
   j.erase("source");
   EXPECT_EQ(kb_entry_from_json(j)->source, KbSource::User);

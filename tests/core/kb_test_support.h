@@ -42,7 +42,7 @@ inline core::KbEntry sample_kb_entry() {
   core::KbEntry e;
   e.source = core::KbSource::Expert;
   e.demand = "I am thirsty";
-  e.situation.process = "exploit";
+  e.situation.process = core::KbProcess::Exploit;
   e.situation.target_categories = {"Mug"};
   e.situation.target_bearing_deg = 12.5;
   e.situation.target_distance_m = 2.25;
@@ -64,7 +64,7 @@ inline core::KbEntry random_kb_entry(core::Rng& rng, core::KbProcess process) {
   core::KbEntry e;
   e.source = core::KbSource::Expert;
   core::Situation& s = e.situation;
-  s.process = std::string(core::kb_process_name(process));
+  s.process = process;
   if (process == core::KbProcess::Exploit) {
     s.target_categories = {"Mug"};
     s.target_bearing_deg = rng.uniform(-60, 60);

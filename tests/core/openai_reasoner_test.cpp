@@ -214,7 +214,7 @@ TEST(OpenAiRequest, RetrievedExperiencesAreShownAsWorkedExamples) {
   entry->id = 42;
   entry->source = KbSource::Reflection;
   entry->demand = "I need a drink";
-  entry->situation.process = "exploit";
+  entry->situation.process = KbProcess::Exploit;
   entry->situation.target_categories = {"Mug"};
   entry->description = "A chair stands between me and the mug.";
   entry->reasoning = "Going straight hits the chair; turn left first.";

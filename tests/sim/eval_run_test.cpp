@@ -45,7 +45,8 @@ core::Result<std::unique_ptr<Evaluation>> run_to_end(const EvalConfig& c) {
   if (!e) return e.error();
   (*e)->wait();
   const EvalProgress p = (*e)->progress();
-  if (p.state != "finished") return core::Error{c.out_dir, p.state + ": " + p.error};
+  if (p.state != EvalState::Finished)
+    return core::Error{c.out_dir, std::string(eval_state_name(p.state)) + ": " + p.error};
   return e;
 }
 
@@ -167,6 +168,7 @@ TEST(EvalRun, ShardsMergeIntoTheSingleRun) {
   auto partial = merge_shards({{files[0]}, (merged / "partial").string(), ""});
   ASSERT_TRUE(partial.ok()) << partial.error().message();
   EXPECT_FALSE(partial->complete);
+  EXPECT_EQ(partial->summary.state, EvalState::Partial);
   auto mixed = merge_shards(
       {{files[0], (whole / "results.jsonl").string()}, (merged / "mixed").string(), ""});
   ASSERT_FALSE(mixed.ok());
@@ -233,7 +235,7 @@ TEST(EvalRun, ResumeContinuesAnInterruptedRunExactly) {
   auto resumed = Evaluation::start(again);
   ASSERT_TRUE(resumed.ok()) << resumed.error().message();
   (*resumed)->wait();
-  EXPECT_EQ((*resumed)->progress().state, "finished") << (*resumed)->progress().error;
+  EXPECT_EQ((*resumed)->progress().state, EvalState::Finished) << (*resumed)->progress().error;
   EXPECT_EQ(read_text(cut / "results.jsonl"), read_text(whole / "results.jsonl"));
   EXPECT_EQ(metrics_of(cut), metrics_of(whole));
   fs::remove_all(whole);

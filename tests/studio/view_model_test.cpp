@@ -755,7 +755,7 @@ core::KbEntry numbered_entry(int i) {
   e.tags = i % 3 == 0 ? std::vector<std::string>{"kitchen"} : std::vector<std::string>{"hall"};
   e.source = i % 3 == 0 ? core::KbSource::Reflection : core::KbSource::Expert;
   if (i % 2 == 1) {
-    e.situation.process = "explore";
+    e.situation.process = core::KbProcess::Explore;
     e.situation.target_categories.clear();
     e.target_position_m.reset();
     e.decision = {Action::RotateLeft, Action::MoveAhead};
@@ -795,7 +795,7 @@ TEST(KbBrowser, FiltersAndPagesTheSharedFile) {
   b.filter.process = core::KbProcess::Explore;
   b.refresh();
   EXPECT_EQ(b.result().total, 15);
-  for (const core::KbEntry& e : b.result().entries) EXPECT_EQ(e.situation.process, "explore");
+  for (const core::KbEntry& e : b.result().entries) EXPECT_EQ(e.situation.process, core::KbProcess::Explore);
   b.filter.process.reset();
   b.filter.category = "mug";
   b.refresh();

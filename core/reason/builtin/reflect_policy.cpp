@@ -44,7 +44,7 @@ std::string actions_text(const std::vector<Action>& s) {
 Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
   Thought t;
   const FreeSpaceProfile& now = in.now.free_space;
-  const bool exploiting = in.failed_process == "exploit" && in.target_before.has_value();
+  const bool exploiting = in.failed_process == KbProcess::Exploit && in.target_before.has_value();
   const double wanted = exploiting ? in.target_before->bearing_deg : 0.0;
   std::vector<Action>& s = t.decision;
 

@@ -26,7 +26,7 @@ std::string list_or(const std::vector<std::string>& items, const char* empty) {
 
 // The knowledge-base export's user turn for the present situation, so a model fine-tuned on
 // `kb export --format sharegpt` is asked exactly as it was trained.
-std::string sharegpt_question(const std::string& demand, const std::string& process,
+std::string sharegpt_question(const std::string& demand, KbProcess process,
                               const TargetEstimate* target, bool obstacle_flag,
                               double camera_height_m) {
   KbEntry e;
@@ -186,7 +186,7 @@ Thought OpenAiReasoner::explore(const ExploreInput& in) {
   std::vector<ChatTurn> turns;
   if (model_.prompt_style == PromptStyle::ShareGpt) {
     turns.push_back({"user",
-                     sharegpt_question(in.demand, "explore", nullptr, in.obstacle_flag,
+                     sharegpt_question(in.demand, KbProcess::Explore, nullptr, in.obstacle_flag,
                                        in.view.obs.camera_height_m),
                      image_of(in.view.obs)});
   } else {
@@ -215,7 +215,7 @@ Thought OpenAiReasoner::exploit(const ExploitInput& in) {
   std::vector<ChatTurn> turns;
   if (model_.prompt_style == PromptStyle::ShareGpt) {
     turns.push_back({"user",
-                     sharegpt_question(in.demand, "exploit", &in.target, in.obstacle_flag,
+                     sharegpt_question(in.demand, KbProcess::Exploit, &in.target, in.obstacle_flag,
                                        in.view.obs.camera_height_m),
                      image_of(in.view.obs)});
   } else {
@@ -253,7 +253,7 @@ Thought OpenAiReasoner::reflect(const ReflectInput& in) {
   const PromptValues values = {
       {"demand", in.demand},
       {"hindrance", hindrance_text(in.hindrance)},
-      {"failed_process", in.failed_process},
+      {"failed_process", std::string(kb_process_name(in.failed_process))},
       {"failed_description",
        in.failed_thought.description.empty() ? "none" : in.failed_thought.description},
       {"failed_reasoning",

@@ -1,4 +1,14 @@
+// Sections: [text] logical lines and tokens; [obj] the pre-scan and tinyobjloader's
+// callbacks; [mtl] the pre-scan and tinyobjloader's LoadMtl; [textures] decoding.
+//
+// tinyobjloader reads the numbers, indices and names. It reports neither a bad number nor
+// the line of a bad index, splits lines at a bare CR, and reads "-o 0 0" as three numbers,
+// so a pre-scan checks every statement first (its errors name the line), joins continued
+// lines and hands tinyobjloader a normalised text: one statement a line, tokens one space
+// apart, face indices resolved to absolute ones, statements the model does not use left out.
 #include "sim/render/obj_loader.h"
+
+#include <tiny_obj_loader.h>
 
 #include <algorithm>
 #include <charconv>
@@ -6,10 +16,13 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 namespace cogddn::sim {
 
 namespace {
+
+// ---- [text] -------------------------------------------------------------------------------------
 
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
@@ -32,10 +45,13 @@ std::string_view next_token(std::string_view& s) {
   return token;
 }
 
-bool parse_float(std::string_view token, float& out) {
+// `token` without a leading '+' (from_chars takes none) when it is a finite float, else empty.
+std::string_view checked_number(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  float out = 0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), out);
-  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(out);
+  const bool ok = ec == std::errc() && end == token.data() + token.size() && std::isfinite(out);
+  return ok ? token : std::string_view();
 }
 
 bool parse_int(std::string_view token, long& out) {
@@ -84,6 +100,27 @@ class LineReader {
   std::string joined_;
 };
 
+// Appends " <number>" for each of the next `count` tokens of `rest`; false at one that is
+// not a number.
+bool append_numbers(std::string_view& rest, int count, std::string& out) {
+  for (int i = 0; i < count; ++i) {
+    const std::string_view number = checked_number(next_token(rest));
+    if (number.empty()) return false;
+    out.append(" ").append(number);
+  }
+  return true;
+}
+
+// ---- [obj] --------------------------------------------------------------------------------------
+
+// What the pre-scan of an OBJ text hands on: tinyobjloader's input and what it does not read.
+struct ObjScan {
+  std::string statements;  // normalised v / vn / vt / f / usemtl / o lines
+  std::vector<std::string> material_libraries;
+  int skipped_faces = 0;
+  size_t positions = 0, uvs = 0, normals = 0;  // counted so far, for relative indices
+};
+
 // Resolves a 1-based (or negative, relative) OBJ index against `count` elements.
 bool resolve_index(long raw, size_t count, int& out) {
   long index = raw > 0 ? raw - 1 : long(count) + raw;
@@ -92,155 +129,246 @@ bool resolve_index(long raw, size_t count, int& out) {
   return true;
 }
 
+// One corner "p", "p/t", "p//n" or "p/t/n" (fields past the third are ignored), checked and
+// appended as absolute 1-based indices; returns what is wrong, empty when nothing is.
+std::string append_corner(std::string_view token, ObjScan& scan, std::string& out) {
+  std::array<std::string_view, 3> fields{};
+  size_t field = 0, start = 0;
+  for (size_t i = 0; i <= token.size() && field < 3; ++i) {
+    if (i == token.size() || token[i] == '/') {
+      fields[field++] = token.substr(start, i - start);
+      start = i + 1;
+    }
+  }
+  ObjCorner corner;
+  long raw = 0;
+  if (!parse_int(fields[0], raw) || !resolve_index(raw, scan.positions, corner.position))
+    return "face vertex \"" + std::string(token) + "\" has no valid position index (" +
+           std::to_string(scan.positions) + " so far)";
+  if (!fields[1].empty() &&
+      (!parse_int(fields[1], raw) || !resolve_index(raw, scan.uvs, corner.uv)))
+    return "face vertex \"" + std::string(token) + "\" has a bad texture index";
+  if (!fields[2].empty() &&
+      (!parse_int(fields[2], raw) || !resolve_index(raw, scan.normals, corner.normal)))
+    return "face vertex \"" + std::string(token) + "\" has a bad normal index";
+  auto append_index = [&](int index) {
+    char digits[16];
+    out.append(digits, std::to_chars(digits, digits + sizeof digits, index + 1).ptr);
+  };
+  out.push_back(' ');
+  append_index(corner.position);
+  if (corner.uv >= 0 || corner.normal >= 0) out.push_back('/');
+  if (corner.uv >= 0) append_index(corner.uv);
+  if (corner.normal >= 0) out.push_back('/'), append_index(corner.normal);
+  return {};
+}
+
+// Checks one statement and appends it to scan.statements; returns what is wrong, empty when
+// nothing is.
+std::string scan_obj_statement(std::string_view keyword, std::string_view rest, ObjScan& scan) {
+  std::string& out = scan.statements;
+  if (keyword == "v" || keyword == "vn") {
+    out.append(keyword);
+    if (!append_numbers(rest, 3, out)) return std::string(keyword) + " needs three numbers";
+    ++(keyword == "v" ? scan.positions : scan.normals);
+  } else if (keyword == "vt") {
+    out.append("vt");
+    if (!append_numbers(rest, 1, out)) return "vt needs a number";
+    // a 1D texture coordinate is legal; v then defaults to 0
+    std::string_view peek = rest;
+    if (!next_token(peek).empty() && !append_numbers(rest, 1, out)) return "vt: bad number";
+    ++scan.uvs;
+  } else if (keyword == "f") {
+    std::string face = "f";
+    int corners = 0;
+    for (std::string_view token = next_token(rest); !token.empty(); token = next_token(rest)) {
+      if (std::string what = append_corner(token, scan, face); !what.empty()) return what;
+      ++corners;
+    }
+    if (corners < 3) {
+      ++scan.skipped_faces;
+      return {};
+    }
+    out.append(face);
+  } else if (keyword == "usemtl") {
+    out.append("usemtl ").append(trim(rest));
+  } else if (keyword == "g" || keyword == "o") {
+    // both name the group here; tinyobjloader splits g names at spaces, keeps o names whole
+    out.append("o ").append(trim(rest));
+  } else {
+    if (keyword == "mtllib")
+      for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest))
+        scan.material_libraries.emplace_back(t);
+    // s, l, p, curves and anything else carry nothing a triangle mesh needs
+    return {};
+  }
+  out.push_back('\n');
+  return {};
+}
+
+core::Result<ObjScan> scan_obj(std::string_view text, const std::string& source) {
+  ObjScan scan;
+  scan.statements.reserve(text.size());
+  LineReader reader(text);
+  std::string_view line;
+  while (reader.next(line)) {
+    std::string_view rest = line;
+    const std::string_view keyword = next_token(rest);
+    if (keyword.empty() || keyword[0] == '#') continue;
+    if (std::string what = scan_obj_statement(keyword, rest, scan); !what.empty())
+      return core::Error{source + ": line " + std::to_string(reader.line_number()), what};
+  }
+  return scan;
+}
+
+// The model tinyobjloader's callbacks build, in the order of the statements.
+struct ObjBuilder {
+  ObjModel model;
+  std::map<std::string, int, std::less<>> material_index;
+  int material = -1, group = 0;
+
+  static ObjBuilder& of(void* user) { return *static_cast<ObjBuilder*>(user); }
+
+  static void on_position(void* user, float x, float y, float z, float /*w*/) {
+    of(user).model.positions.push_back({x, y, z});
+  }
+  static void on_normal(void* user, float x, float y, float z) {
+    of(user).model.normals.push_back({x, y, z});
+  }
+  static void on_uv(void* user, float u, float v, float /*w*/) {
+    of(user).model.uvs.push_back({u, v});
+  }
+  // Fan-triangulates a polygon; indices are absolute and 1-based, 0 where absent.
+  static void on_face(void* user, tinyobj::index_t* indices, int count) {
+    ObjBuilder& b = of(user);
+    auto corner = [&](int i) {
+      return ObjCorner{indices[i].vertex_index - 1, indices[i].texcoord_index - 1,
+                       indices[i].normal_index - 1};
+    };
+    for (int i = 1; i + 1 < count; ++i)
+      b.model.triangles.push_back({{corner(0), corner(i), corner(i + 1)}, b.material, b.group});
+  }
+  static void on_material(void* user, const char* name, int /*material_id*/) {
+    ObjBuilder& b = of(user);
+    auto it = b.material_index.find(name);
+    if (it == b.material_index.end()) {
+      it = b.material_index.emplace(name, int(b.model.materials.size())).first;
+      b.model.materials.emplace_back(name);
+    }
+    b.material = it->second;
+  }
+  static void on_group(void* user, const char* name) {
+    ObjBuilder& b = of(user);
+    auto it = std::find(b.model.groups.begin(), b.model.groups.end(), name);
+    b.group = int(it - b.model.groups.begin());
+    if (it == b.model.groups.end()) b.model.groups.emplace_back(name);
+  }
+};
+
+// ---- [mtl] --------------------------------------------------------------------------------------
+
+// Strips map_Kd's options from `rest`: -o/-s/-t take up to three numbers, -mm two, the
+// others one; what remains is the file name.
+std::string_view texture_name(std::string_view rest) {
+  for (;;) {
+    std::string_view probe = rest;
+    const std::string_view option = next_token(probe);
+    if (option.size() < 2 || option[0] != '-') break;
+    rest = probe;
+    const int max_args = (option == "-o" || option == "-s" || option == "-t") ? 3
+                         : option == "-mm"                                    ? 2
+                                                                              : 1;
+    for (int k = 0; k < max_args; ++k) {
+      std::string_view peek = rest;
+      const std::string_view arg = next_token(peek);
+      if (arg.empty() || (k > 0 && checked_number(arg).empty())) break;
+      rest = peek;
+    }
+  }
+  return trim(rest);
+}
+
+// Checks one MTL statement after the first newmtl and appends it to `out` when tinyobjloader
+// needs it; returns what is wrong, empty when nothing is.
+std::string scan_mtl_statement(std::string_view keyword, std::string_view rest, std::string& out) {
+  if (keyword == "newmtl") {
+    // Kd defaults to ObjMaterial's grey, not tinyobjloader's black
+    out.append("newmtl ").append(trim(rest)).append("\nKd 0.8 0.8 0.8");
+  } else if (keyword == "Kd") {
+    std::string_view probe = rest;
+    const std::string_view first = next_token(probe);
+    if (first == "spectral" || first == "xyz") return {};  // unsupported colour forms
+    out.append("Kd");
+    if (!append_numbers(rest, 3, out)) return "Kd needs three numbers";
+  } else if (keyword == "d" || keyword == "Tr") {
+    std::string_view probe = rest;
+    if (next_token(probe) == "-halo") rest = probe;
+    out.append(keyword);
+    if (!append_numbers(rest, 1, out)) return std::string(keyword) + " needs a number";
+  } else if (keyword == "map_Kd") {
+    out.append("map_Kd ").append(texture_name(rest));
+  } else {
+    return {};
+  }
+  out.push_back('\n');
+  return {};
+}
+
 }  // namespace
 
 core::Result<ObjModel> parse_obj(std::string_view text, const std::string& source) {
-  ObjModel model;
-  std::map<std::string, int, std::less<>> material_index;
-  int current_material = -1, current_group = 0;
-  std::vector<ObjCorner> polygon;
-
-  LineReader reader(text);
-  std::string_view line;
-  while (reader.next(line)) {
-    auto fail = [&](const std::string& what) -> core::Error {
-      return {source + ": line " + std::to_string(reader.line_number()), what};
-    };
-    std::string_view rest = line;
-    const std::string_view keyword = next_token(rest);
-    if (keyword.empty() || keyword[0] == '#') continue;
-
-    if (keyword == "v" || keyword == "vn") {
-      std::array<float, 3> p{};
-      for (float& c : p)
-        if (!parse_float(next_token(rest), c))
-          return fail(std::string(keyword) + " needs three numbers");
-      (keyword == "v" ? model.positions : model.normals).push_back(p);
-    } else if (keyword == "vt") {
-      std::array<float, 2> t{};
-      if (!parse_float(next_token(rest), t[0])) return fail("vt needs a number");
-      // a 1D texture coordinate is legal; v then defaults to 0
-      const std::string_view v = next_token(rest);
-      if (!v.empty() && !parse_float(v, t[1])) return fail("vt: bad number");
-      model.uvs.push_back(t);
-    } else if (keyword == "f") {
-      polygon.clear();
-      for (std::string_view token = next_token(rest); !token.empty(); token = next_token(rest)) {
-        ObjCorner corner;
-        std::array<std::string_view, 3> fields{};
-        size_t field = 0, start = 0;
-        for (size_t i = 0; i <= token.size() && field < 3; ++i) {
-          if (i == token.size() || token[i] == '/') {
-            fields[field++] = token.substr(start, i - start);
-            start = i + 1;
-          }
-        }
-        long raw = 0;
-        if (!parse_int(fields[0], raw) ||
-            !resolve_index(raw, model.positions.size(), corner.position))
-          return fail("face vertex \"" + std::string(token) + "\" has no valid position index (" +
-                      std::to_string(model.positions.size()) + " so far)");
-        if (!fields[1].empty() &&
-            (!parse_int(fields[1], raw) || !resolve_index(raw, model.uvs.size(), corner.uv)))
-          return fail("face vertex \"" + std::string(token) + "\" has a bad texture index");
-        if (!fields[2].empty() && (!parse_int(fields[2], raw) ||
-                                   !resolve_index(raw, model.normals.size(), corner.normal)))
-          return fail("face vertex \"" + std::string(token) + "\" has a bad normal index");
-        polygon.push_back(corner);
-      }
-      if (polygon.size() < 3) {
-        ++model.skipped_faces;
-        continue;
-      }
-      for (size_t i = 1; i + 1 < polygon.size(); ++i)
-        model.triangles.push_back(
-            {{polygon[0], polygon[i], polygon[i + 1]}, current_material, current_group});
-    } else if (keyword == "usemtl") {
-      const std::string name(trim(rest));
-      auto it = material_index.find(name);
-      if (it == material_index.end()) {
-        it = material_index.emplace(name, int(model.materials.size())).first;
-        model.materials.push_back(name);
-      }
-      current_material = it->second;
-    } else if (keyword == "mtllib") {
-      for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest))
-        model.material_libraries.emplace_back(t);
-    } else if (keyword == "g" || keyword == "o") {
-      const std::string name(trim(rest));
-      auto it = std::find(model.groups.begin(), model.groups.end(), name);
-      current_group = int(it - model.groups.begin());
-      if (it == model.groups.end()) model.groups.push_back(name);
-    }
-    // s, l, p, curves and anything else carry nothing a triangle mesh needs
-  }
-  return model;
+  auto scan = scan_obj(text, source);
+  if (!scan) return scan.error();
+  tinyobj::callback_t callbacks;
+  callbacks.vertex_cb = &ObjBuilder::on_position;
+  callbacks.normal_cb = &ObjBuilder::on_normal;
+  callbacks.texcoord_cb = &ObjBuilder::on_uv;
+  callbacks.index_cb = &ObjBuilder::on_face;
+  callbacks.usemtl_cb = &ObjBuilder::on_material;
+  callbacks.object_cb = &ObjBuilder::on_group;
+  ObjBuilder builder;
+  std::istringstream statements(std::move(scan->statements));
+  std::string warnings, errors;
+  if (!tinyobj::LoadObjWithCallback(statements, callbacks, &builder, nullptr, &warnings, &errors))
+    return core::Error{source, "tinyobjloader: " + errors};
+  builder.model.material_libraries = std::move(scan->material_libraries);
+  builder.model.skipped_faces = scan->skipped_faces;
+  return std::move(builder.model);
 }
 
 core::Result<std::vector<ObjMaterial>> parse_mtl(std::string_view text, const std::string& source) {
-  std::vector<ObjMaterial> materials;
-  std::vector<bool> has_d;
+  std::string statements;
   LineReader reader(text);
   std::string_view line;
+  bool any_material = false;
   while (reader.next(line)) {
-    auto fail = [&](const std::string& what) -> core::Error {
-      return {source + ": line " + std::to_string(reader.line_number()), what};
-    };
     std::string_view rest = line;
     const std::string_view keyword = next_token(rest);
     if (keyword.empty() || keyword[0] == '#') continue;
-    if (keyword == "newmtl") {
-      materials.push_back({});
-      materials.back().name = std::string(trim(rest));
-      has_d.push_back(false);
-      continue;
-    }
-    if (materials.empty()) continue;  // statements before any newmtl describe nothing
-    ObjMaterial& m = materials.back();
-    if (keyword == "Kd") {
-      std::string_view probe = rest;
-      const std::string_view first = next_token(probe);
-      if (first == "spectral" || first == "xyz") continue;  // unsupported colour forms
-      for (float& c : m.diffuse_rgb)
-        if (!parse_float(next_token(rest), c)) return fail("Kd needs three numbers");
-      for (float& c : m.diffuse_rgb) c = std::clamp(c, 0.f, 1.f);
-    } else if (keyword == "d" || keyword == "Tr") {
-      std::string_view token = next_token(rest);
-      if (token == "-halo") token = next_token(rest);
-      float v = 1;
-      if (!parse_float(token, v)) return fail(std::string(keyword) + " needs a number");
-      v = std::clamp(v, 0.f, 1.f);
-      if (keyword == "d") {
-        m.opacity = v;
-        has_d.back() = true;
-      } else if (!has_d.back()) {
-        m.opacity = 1 - v;
-      }
-    } else if (keyword == "map_Kd") {
-      // options come before the file name: -o/-s/-t take up to three numbers, -mm two,
-      // the others one
-      for (;;) {
-        std::string_view probe = rest;
-        const std::string_view option = next_token(probe);
-        if (option.size() < 2 || option[0] != '-') break;
-        rest = probe;
-        const int max_args = (option == "-o" || option == "-s" || option == "-t") ? 3
-                             : option == "-mm"                                    ? 2
-                                                                                  : 1;
-        for (int k = 0; k < max_args; ++k) {
-          std::string_view peek = rest;
-          const std::string_view arg = next_token(peek);
-          float number = 0;
-          const bool numeric = parse_float(arg, number);
-          if (arg.empty() || (k > 0 && !numeric)) break;
-          rest = peek;
-        }
-      }
-      m.diffuse_map = std::string(trim(rest));
-    }
+    any_material |= keyword == "newmtl";
+    if (!any_material) continue;  // statements before any newmtl describe nothing
+    if (std::string what = scan_mtl_statement(keyword, rest, statements); !what.empty())
+      return core::Error{source + ": line " + std::to_string(reader.line_number()), what};
+  }
+  if (!any_material) return std::vector<ObjMaterial>{};
+
+  std::map<std::string, int> by_name;
+  std::vector<tinyobj::material_t> loaded;
+  std::istringstream in(std::move(statements));
+  std::string warnings, errors;
+  tinyobj::LoadMtl(&by_name, &loaded, &in, &warnings, &errors);
+  std::vector<ObjMaterial> materials;
+  for (const tinyobj::material_t& m : loaded) {
+    ObjMaterial& out = materials.emplace_back();
+    out.name = m.name;
+    for (int c = 0; c < 3; ++c) out.diffuse_rgb[c] = std::clamp(m.diffuse[c], 0.f, 1.f);
+    out.opacity = std::clamp(m.dissolve, 0.f, 1.f);
+    out.diffuse_map = m.diffuse_texname;
   }
   return materials;
 }
+
+// ---- [textures] ---------------------------------------------------------------------------------
 
 core::Result<Texture> decode_texture(std::span<const uint8_t> bytes, int max_side_px,
                                      const std::string& source) {

@@ -1,5 +1,6 @@
 // Wavefront OBJ and MTL text as Sweet Home 3D's catalogs ship them, and texture decoding.
-// The parsers keep the raw model (its own units and axes); mesh_import turns it into a Mesh.
+// The parsers (tinyobjloader, behind a pre-scan that checks each line) keep the raw model (its
+// own units and axes); mesh_import turns it into a Mesh.
 #pragma once
 
 #include <array>

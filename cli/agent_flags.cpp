@@ -49,8 +49,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   }
   if (!f.reasoner.empty()) c.reasoner = f.reasoner;
   core::ModelSettings& m = c.model_backend.model;
-  if (!f.base_url.empty()) m.base_url = f.base_url;
-  while (!m.base_url.empty() && m.base_url.back() == '/') m.base_url.pop_back();
+  if (!f.base_url.empty()) m.base_url = core::without_trailing_slashes(f.base_url);
   if (!f.model.empty()) m.model = f.model;
   if (!f.api_key_env.empty()) m.api_key_env = f.api_key_env;
   if (!f.model_cache.empty()) c.model_backend.cache_dir = f.model_cache == "off" ? "" : f.model_cache;

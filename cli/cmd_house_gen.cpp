@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/common/clock.h"
 #include "sim/house/category_stats.h"
 #include "sim/house/generator.h"
 #include "sim/house/procthor_io.h"
@@ -87,7 +88,7 @@ void run_stats(const StatsOptions& o) {
   }
   sim::CategoryPresence generated;
   double rooms = 0, area = 0, objects = 0, categories = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = core::SteadyClock::now();
   for (uint64_t seed : seeds) {
     auto house = sim::generate_house({seed, o.rooms});
     if (!house) throw CommandError{house.error().message()};
@@ -98,7 +99,7 @@ void run_stats(const StatsOptions& o) {
     categories += double(category_count(*house));
   }
   const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      core::ms_since(t0);
   const double n = double(seeds.size());
   std::printf(
       "%zu houses (seeds %s, %s), %.1f ms each: mean %.2f rooms, %.1f m2, %.1f objects, "

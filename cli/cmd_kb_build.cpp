@@ -38,7 +38,7 @@ std::shared_ptr<core::ExpertAnnotator> make_annotator(const BuildOptions& o, cor
       throw CommandError{"--reasoner-config: " + st.error().within(o.reasoner_config).message()};
   }
   if (!o.base_url.empty()) s.model.base_url = o.base_url;
-  while (!s.model.base_url.empty() && s.model.base_url.back() == '/') s.model.base_url.pop_back();
+  s.model.base_url = core::without_trailing_slashes(s.model.base_url);
   if (!o.model.empty()) s.model.model = o.model;
   if (!o.api_key_env.empty()) s.model.api_key_env = o.api_key_env;
   if (!o.model_cache.empty()) s.cache_dir = o.model_cache == "off" ? "" : o.model_cache;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/common/clock.h"
 #include "core/match/demand_matcher.h"
 #include "core/match/match_eval.h"
 
@@ -33,8 +34,8 @@ core::InstructionSet load_set(const std::string& spec, const core::CategoryTable
   return std::move(set).value();
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+double seconds_since(core::SteadyClock::time_point start) {
+  return core::ms_since(start) / 1000;
 }
 
 void run_match(const MatchOptions& o) {
@@ -42,7 +43,7 @@ void run_match(const MatchOptions& o) {
     throw CommandError{"match: give a demand, e.g. cogddn match \"I am thirsty\""};
   const core::CategoryTable& table = core::CategoryTable::builtin();
   const core::InstructionSet train = load_set(o.train, table);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = core::SteadyClock::now();
   auto trained = core::DemandMatcher::train(train, table);
   if (!trained) throw CommandError{trained.error().message()};
   const core::DemandMatcher& matcher = *trained;
@@ -107,7 +108,7 @@ void run_eval(const EvalOptions& o) {
     std::printf(" (%zu instructions)\n", test.size());
   }
   for (const auto& [name, method] : methods) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = core::SteadyClock::now();
     auto counts = o.cv_folds != 0 ? core::cross_validate(method, train, o.cv_folds, table, options)
                                   : core::evaluate(method, train, test, table, options);
     if (!counts) throw CommandError{counts.error().message()};

@@ -5,10 +5,10 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
+#include "core/common/clock.h"
 #include "sim/render/gl_table.h"
 #include "sim/render/glfw/glfw_context.h"
 #include "studio/manual_keys.h"
@@ -31,9 +31,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   if (action == GLFW_PRESS) pending_keys(window).push_back({key, mods});
 }
 
+// The view model's time base: the steady clock in milliseconds.
 double now_ms() {
-  using namespace std::chrono;
-  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+  return double(core::steady_ns()) / 1e6;
 }
 
 void style_studio() {

@@ -1,14 +1,8 @@
 #include "web/live_run.h"
 
-namespace cogddn::web {
+#include "core/common/clock.h"
 
-namespace {
-int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-}  // namespace
+namespace cogddn::web {
 
 LiveRun::LiveRun(RunDescription description, sim::PreparedRun prepared, std::unique_ptr<RunLog> log)
     : description_(std::move(description)), world_(prepared.world), log_(std::move(log)) {
@@ -29,11 +23,11 @@ LiveRun::LiveRun(RunDescription description, sim::PreparedRun prepared, std::uni
 }
 
 void LiveRun::touch() {
-  last_active_ns_.store(now_ns(), std::memory_order_relaxed);
+  last_active_ns_.store(core::steady_ns(), std::memory_order_relaxed);
 }
 
 double LiveRun::idle_s() const {
-  return double(now_ns() - last_active_ns_.load(std::memory_order_relaxed)) * 1e-9;
+  return double(core::steady_ns() - last_active_ns_.load(std::memory_order_relaxed)) * 1e-9;
 }
 
 }  // namespace cogddn::web

@@ -23,13 +23,13 @@ ApiResult<core::AgentConfig> agent_config_over(const core::AgentConfig& defaults
   // The model endpoint, its key variable and the folders a backend reads or writes are the
   // server operator's: a client choosing base_url could otherwise receive the server's key.
   if (auto mb = client.find("model_backend"); mb != client.end() && mb->is_object()) {
-    for (const char* key : {"base_url", "api_key_env", "cache_dir", "prompts_dir"})
+    for (const std::string& key : core::operator_only_settings())
       if (mb->contains(key))
         return field_error(where + ".model_backend." + key,
                            "set by the server (the flags of cogddn serve)");
     if (auto roles = mb->find("roles"); roles != mb->end() && roles->is_object())
       for (auto r = roles->begin(); r != roles->end(); ++r)
-        for (const char* key : {"base_url", "api_key_env"})
+        for (const std::string& key : core::operator_only_role_settings())
           if (r->is_object() && r->contains(key))
             return field_error(where + ".model_backend.roles." + r.key() + "." + key,
                                "set by the server (the flags of cogddn serve)");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -55,9 +56,20 @@ struct Vec3 {
   Vec3 operator-(Vec3 o) const { return {x - o.x, y - o.y, z - o.z}; }
   Vec3 operator*(double s) const { return {x * s, y * s, z * s}; }
   bool operator==(const Vec3&) const = default;
+  double dot(Vec3 o) const { return x * o.x + y * o.y + z * o.z; }
+  // the component formula: (1, 0, 0).cross((0, 1, 0)) == (0, 0, 1) in either handedness
+  Vec3 cross(Vec3 o) const { return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x}; }
   double norm() const { return std::sqrt(x * x + y * y + z * z); }
   Vec2 xz() const { return {x, z}; }
 };
+
+// The same products on float triples, for mesh data, in float arithmetic.
+inline float dot(const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline std::array<float, 3> cross(const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 
 // An axis-aligned image box in pixels, half-open: [x0, x1) x [y0, y1).
 struct PixelBox {

@@ -4,17 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/match/logistic.h"
+
 namespace cogddn::core {
-
-namespace {
-
-double sigmoid(double z) {
-  if (z >= 0) return 1 / (1 + std::exp(-z));
-  const double e = std::exp(z);
-  return e / (1 + e);
-}
-
-}  // namespace
 
 std::vector<CalibrationRow> calibration_rows(const CategoryEvidence& e) {
   const size_t n = e.linear.size();

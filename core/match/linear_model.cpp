@@ -6,18 +6,9 @@
 #include <span>
 
 #include "core/common/rng.h"
+#include "core/match/logistic.h"
 
 namespace cogddn::core {
-
-namespace {
-
-double sigmoid(double z) {
-  if (z >= 0) return 1 / (1 + std::exp(-z));
-  const double e = std::exp(z);
-  return e / (1 + e);
-}
-
-}  // namespace
 
 LinearModel LinearModel::train(const std::vector<LabelledVector>& examples, size_t dimension,
                                int classes, const LinearOptions& options) {

@@ -25,11 +25,10 @@ bool centre_in_frame(const core::AgentSpec& agent, const LatticePlannerSpec& spe
   const Vec3 right{std::cos(yaw), 0, -std::sin(yaw)};
   const Vec3 up{std::sin(yaw) * std::sin(pitch), std::cos(pitch), std::cos(yaw) * std::sin(pitch)};
   const Vec3 d = target - Vec3{pose.position.x, agent.camera_height_m, pose.position.z};
-  auto dot = [](Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  const double z = dot(d, forward);
+  const double z = d.dot(forward);
   if (z <= 1e-6) return false;
   const double limit = std::tan(core::deg_to_rad(0.5 * spec.fov_deg - spec.fov_margin_deg));
-  return std::abs(dot(d, right)) <= z * limit && std::abs(dot(d, up)) <= z * limit;
+  return std::abs(d.dot(right)) <= z * limit && std::abs(d.dot(up)) <= z * limit;
 }
 
 std::optional<int> horizon_seeing(const core::AgentSpec& agent, const LatticePlannerSpec& spec,

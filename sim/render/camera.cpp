@@ -6,17 +6,6 @@ namespace cogddn::sim {
 
 using core::Vec3;
 
-namespace {
-
-Vec3 cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(Vec3 a, Vec3 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
-}  // namespace
-
 CameraAxes camera_axes(const core::Pose& pose, double camera_height_m) {
   const double yaw = core::deg_to_rad(pose.yaw_deg), pitch = core::deg_to_rad(pose.horizon_deg);
   CameraAxes a;
@@ -25,7 +14,7 @@ CameraAxes camera_axes(const core::Pose& pose, double camera_height_m) {
   // Unity's right-hand side of a yaw: local +x turned the way Object::footprint turns it.
   a.right = {std::cos(yaw), 0.0, -std::sin(yaw)};
   // Left-handed frame: up = forward x right.
-  a.up = cross(a.forward, a.right);
+  a.up = a.forward.cross(a.right);
   return a;
 }
 
@@ -40,7 +29,7 @@ Mat4 view_matrix(const core::Pose& pose, double camera_height_m) {
     m[0 * 4 + i] = float(rows[i].x);
     m[1 * 4 + i] = float(rows[i].y);
     m[2 * 4 + i] = float(rows[i].z);
-    m[3 * 4 + i] = float(-dot(rows[i], eye));
+    m[3 * 4 + i] = float(-rows[i].dot(eye));
   }
   m[15] = 1.0f;
   return m;

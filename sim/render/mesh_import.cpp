@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
+
+#include "core/common/geometry.h"
 
 namespace cogddn::sim {
 
@@ -18,15 +21,11 @@ namespace {
 // ---- [geometry] ---------------------------------------------------------------------------------
 
 using Vec3f = std::array<float, 3>;
+using core::cross;
+using core::dot;
 
 Vec3f sub(const Vec3f& a, const Vec3f& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec3f cross(const Vec3f& a, const Vec3f& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-float dot(const Vec3f& a, const Vec3f& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 Vec3f rotate(const Matrix3& m, const Vec3f& p) {
@@ -322,6 +321,143 @@ std::vector<size_t> allocate_triangles(std::span<const size_t> part_triangles,
 
 // ---- [finish] -----------------------------------------------------------------------------------
 
+namespace {
+
+// An axis-aligned box, empty until a point is added.
+struct Box3f {
+  Vec3f lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+
+  void add(const Vec3f& p) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  }
+};
+
+// Per part: one id per distinct position (so that smoothing crosses texture seams), face
+// normals, and which triangles are not degenerate.
+struct Faces {
+  std::vector<unsigned int> pid;
+  size_t unique_positions = 0;
+  std::vector<Vec3f> face, unit_face;
+  std::vector<bool> keep;
+};
+
+// The part's faces; `drawn` grows by the triangles kept.
+Faces part_faces(const RawPart& part, float tiny, Box3f& drawn) {
+  Faces f;
+  const size_t corners = part.positions.size() / 3 * 3, triangles = corners / 3;
+  if (corners == 0) return f;
+  f.pid.resize(corners);
+  f.unique_positions = meshopt_generateVertexRemap(f.pid.data(), nullptr, corners,
+                                                   part.positions.data(), corners, sizeof(Vec3f));
+  f.face.resize(triangles);
+  f.unit_face.resize(triangles);
+  f.keep.resize(triangles);
+  for (size_t t = 0; t < triangles; ++t) {
+    const Vec3f& a = part.positions[3 * t];
+    f.face[t] = cross(sub(part.positions[3 * t + 1], a), sub(part.positions[3 * t + 2], a));
+    const float len = std::sqrt(dot(f.face[t], f.face[t]));
+    const auto& pid = f.pid;
+    f.keep[t] = len > tiny && pid[3 * t] != pid[3 * t + 1] && pid[3 * t + 1] != pid[3 * t + 2] &&
+                pid[3 * t] != pid[3 * t + 2];
+    f.unit_face[t] = f.keep[t] ? Vec3f{f.face[t][0] / len, f.face[t][1] / len, f.face[t][2] / len}
+                               : Vec3f{0, 0, 0};
+    // the box is that of what is drawn: a dropped sliver must not leave a gap in it
+    if (f.keep[t])
+      for (int k = 0; k < 3; ++k) drawn.add(part.positions[3 * t + k]);
+  }
+  return f;
+}
+
+// The kept triangles around each distinct position, as compressed rows: position p's are
+// around[start[p]] .. around[start[p + 1] - 1].
+struct TrianglesAround {
+  std::vector<uint32_t> start, around;
+};
+
+TrianglesAround triangles_around(const Faces& f, size_t corners) {
+  TrianglesAround rows;
+  std::vector<uint32_t>& start = rows.start;
+  start.assign(f.unique_positions + 1, 0);
+  for (size_t c = 0; c < corners; ++c)
+    if (f.keep[c / 3]) ++start[f.pid[c] + 1];
+  for (size_t i = 0; i < f.unique_positions; ++i) start[i + 1] += start[i];
+  rows.around.resize(start.back());
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (size_t c = 0; c < corners; ++c)
+    if (f.keep[c / 3]) rows.around[fill[f.pid[c]]++] = uint32_t(c / 3);
+  return rows;
+}
+
+// How the part's positions map into the unit box: p' = (p - centre) / extent.
+struct UnitBox {
+  Vec3f centre, extent;
+};
+
+// The corners of the part's kept triangles, unindexed, with crease-angle normals, in the
+// unit box and Unity's frame.
+std::vector<MeshVertex> crease_vertices(const RawPart& part, const Faces& f, const UnitBox& box,
+                                        float cos_crease) {
+  const size_t corners = part.positions.size() / 3 * 3, triangles = corners / 3;
+  const bool has_uv = part.uvs.size() == part.positions.size();
+  const TrianglesAround rows = triangles_around(f, corners);
+  const Vec3f &centre = box.centre, &extent = box.extent;
+  std::vector<MeshVertex> stream;
+  stream.reserve(corners);
+  for (size_t t = 0; t < triangles; ++t) {
+    if (!f.keep[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const size_t c = 3 * t + k;
+      Vec3f n{0, 0, 0};
+      for (uint32_t j = rows.start[f.pid[c]]; j < rows.start[f.pid[c] + 1]; ++j) {
+        const uint32_t other = rows.around[j];
+        if (dot(f.unit_face[other], f.unit_face[t]) >= cos_crease)
+          for (int a = 0; a < 3; ++a) n[a] += f.face[other][a];
+      }
+      // into the unit-box frame: normals scale by the inverse of the position scale
+      for (int a = 0; a < 3; ++a) n[a] *= extent[a];
+      float len = std::sqrt(dot(n, n));
+      if (!(len > 0)) {
+        n = f.unit_face[t];
+        for (int a = 0; a < 3; ++a) n[a] *= extent[a];
+        len = std::sqrt(dot(n, n));
+      }
+      MeshVertex v{};
+      for (int a = 0; a < 3; ++a) {
+        v.position[a] = (part.positions[c][a] - centre[a]) / extent[a];
+        v.normal[a] = n[a] / len;
+      }
+      // into Unity's left-handed asset frame: seen from the front, +x is on the viewer's
+      // left there, so the mirror keeps left and right (and texture text) the right way round
+      v.position[0] = -v.position[0];
+      v.normal[0] = -v.normal[0];
+      if (has_uv) v.uv[0] = part.uvs[c][0], v.uv[1] = part.uvs[c][1];
+      stream.push_back(v);
+    }
+  }
+  return stream;
+}
+
+// Welds the part's corners and appends them to the mesh as one MeshPart.
+void append_part(Mesh& mesh, const RawPart& part, const std::vector<MeshVertex>& stream) {
+  const bool has_uv = part.uvs.size() == part.positions.size();
+  std::vector<unsigned int> remap(stream.size());
+  const size_t unique = meshopt_generateVertexRemap(
+      remap.data(), nullptr, stream.size(), stream.data(), stream.size(), sizeof(MeshVertex));
+  const size_t base = mesh.vertices.size();
+  mesh.vertices.resize(base + unique);
+  meshopt_remapVertexBuffer(mesh.vertices.data() + base, stream.data(), stream.size(),
+                            sizeof(MeshVertex), remap.data());
+  MeshPart out;
+  out.first_index = uint32_t(mesh.indices.size());
+  out.index_count = uint32_t(stream.size());
+  out.diffuse_rgb = part.diffuse_rgb;
+  out.texture = has_uv ? part.texture : -1;
+  for (unsigned int r : remap) mesh.indices.push_back(uint32_t(base + r));
+  mesh.parts.push_back(out);
+}
+
+}  // namespace
+
 Mesh finish_mesh(std::span<const RawPart> parts, std::vector<Texture> textures,
                  float crease_angle_deg) {
   Mesh mesh;
@@ -329,187 +465,145 @@ Mesh finish_mesh(std::span<const RawPart> parts, std::vector<Texture> textures,
 
   float largest = 0;
   {
-    Vec3f lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+    Box3f all;
     for (const RawPart& part : parts)
-      for (const Vec3f& p : part.positions)
-        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-    for (int a = 0; a < 3; ++a) largest = std::max(largest, hi[a] - lo[a]);
+      for (const Vec3f& p : part.positions) all.add(p);
+    for (int a = 0; a < 3; ++a) largest = std::max(largest, all.hi[a] - all.lo[a]);
   }
   const float tiny = 1e-12f * largest * largest;
 
-  // per part: one id per distinct position (so that smoothing crosses texture seams), face
-  // normals, and which triangles are not degenerate
-  struct Faces {
-    std::vector<unsigned int> pid;
-    size_t unique_positions = 0;
-    std::vector<Vec3f> face, unit_face;
-    std::vector<bool> keep;
-  };
   std::vector<Faces> faces(parts.size());
-  Vec3f lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const RawPart& part = parts[i];
-    Faces& f = faces[i];
-    const size_t corners = part.positions.size() / 3 * 3, triangles = corners / 3;
-    if (corners == 0) continue;
-    f.pid.resize(corners);
-    f.unique_positions = meshopt_generateVertexRemap(f.pid.data(), nullptr, corners,
-                                                     part.positions.data(), corners, sizeof(Vec3f));
-    f.face.resize(triangles);
-    f.unit_face.resize(triangles);
-    f.keep.resize(triangles);
-    for (size_t t = 0; t < triangles; ++t) {
-      const Vec3f& a = part.positions[3 * t];
-      f.face[t] = cross(sub(part.positions[3 * t + 1], a), sub(part.positions[3 * t + 2], a));
-      const float len = std::sqrt(dot(f.face[t], f.face[t]));
-      const auto& pid = f.pid;
-      f.keep[t] = len > tiny && pid[3 * t] != pid[3 * t + 1] && pid[3 * t + 1] != pid[3 * t + 2] &&
-                  pid[3 * t] != pid[3 * t + 2];
-      f.unit_face[t] = f.keep[t] ? Vec3f{f.face[t][0] / len, f.face[t][1] / len, f.face[t][2] / len}
-                                 : Vec3f{0, 0, 0};
-      // the box is that of what is drawn: a dropped sliver must not leave a gap in it
-      if (f.keep[t])
-        for (int k = 0; k < 3; ++k)
-          for (int a2 = 0; a2 < 3; ++a2) {
-            lo[a2] = std::min(lo[a2], part.positions[3 * t + k][a2]);
-            hi[a2] = std::max(hi[a2], part.positions[3 * t + k][a2]);
-          }
-    }
-  }
-  Vec3f centre{}, extent{};
+  Box3f drawn;
+  for (size_t i = 0; i < parts.size(); ++i) faces[i] = part_faces(parts[i], tiny, drawn);
+  UnitBox box{};
   for (int a = 0; a < 3; ++a) {
-    centre[a] = 0.5f * (lo[a] + hi[a]);
-    extent[a] = hi[a] - lo[a];
+    box.centre[a] = 0.5f * (drawn.lo[a] + drawn.hi[a]);
+    box.extent[a] = drawn.hi[a] - drawn.lo[a];
     // a flat model stays flat rather than blowing float noise up to the unit box
-    if (!(extent[a] > 1e-6f * largest)) extent[a] = 1;
+    if (!(box.extent[a] > 1e-6f * largest)) box.extent[a] = 1;
   }
   const float cos_crease = std::cos(crease_angle_deg * float(std::numbers::pi) / 180);
 
   for (size_t i = 0; i < parts.size(); ++i) {
-    const RawPart& part = parts[i];
-    const size_t corners = part.positions.size() / 3 * 3;
-    if (corners == 0) continue;
-    const bool has_uv = part.uvs.size() == part.positions.size();
-    const std::vector<unsigned int>& pid = faces[i].pid;
-    const size_t unique_positions = faces[i].unique_positions;
-    const std::vector<Vec3f>& face = faces[i].face;
-    const std::vector<Vec3f>& unit_face = faces[i].unit_face;
-    const std::vector<bool>& keep = faces[i].keep;
-    const size_t triangles = corners / 3;
-
-    // triangles around each position (compressed rows)
-    std::vector<uint32_t> start(unique_positions + 1, 0), around;
-    for (size_t c = 0; c < corners; ++c)
-      if (keep[c / 3]) ++start[pid[c] + 1];
-    for (size_t i = 0; i < unique_positions; ++i) start[i + 1] += start[i];
-    around.resize(start.back());
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t c = 0; c < corners; ++c)
-      if (keep[c / 3]) around[fill[pid[c]]++] = uint32_t(c / 3);
-
-    std::vector<MeshVertex> stream;
-    stream.reserve(corners);
-    for (size_t t = 0; t < triangles; ++t) {
-      if (!keep[t]) continue;
-      for (int k = 0; k < 3; ++k) {
-        const size_t c = 3 * t + k;
-        Vec3f n{0, 0, 0};
-        for (uint32_t j = start[pid[c]]; j < start[pid[c] + 1]; ++j) {
-          const uint32_t other = around[j];
-          if (dot(unit_face[other], unit_face[t]) >= cos_crease)
-            for (int a = 0; a < 3; ++a) n[a] += face[other][a];
-        }
-        // into the unit-box frame: normals scale by the inverse of the position scale
-        for (int a = 0; a < 3; ++a) n[a] *= extent[a];
-        float len = std::sqrt(dot(n, n));
-        if (!(len > 0)) {
-          n = unit_face[t];
-          for (int a = 0; a < 3; ++a) n[a] *= extent[a];
-          len = std::sqrt(dot(n, n));
-        }
-        MeshVertex v{};
-        for (int a = 0; a < 3; ++a) {
-          v.position[a] = (part.positions[c][a] - centre[a]) / extent[a];
-          v.normal[a] = n[a] / len;
-        }
-        // into Unity's left-handed asset frame: seen from the front, +x is on the viewer's
-        // left there, so the mirror keeps left and right (and texture text) the right way round
-        v.position[0] = -v.position[0];
-        v.normal[0] = -v.normal[0];
-        if (has_uv) v.uv[0] = part.uvs[c][0], v.uv[1] = part.uvs[c][1];
-        stream.push_back(v);
-      }
-    }
+    const std::vector<MeshVertex> stream = crease_vertices(parts[i], faces[i], box, cos_crease);
     if (stream.empty()) continue;
-
-    std::vector<unsigned int> remap(stream.size());
-    const size_t unique = meshopt_generateVertexRemap(
-        remap.data(), nullptr, stream.size(), stream.data(), stream.size(), sizeof(MeshVertex));
-    const size_t base = mesh.vertices.size();
-    mesh.vertices.resize(base + unique);
-    meshopt_remapVertexBuffer(mesh.vertices.data() + base, stream.data(), stream.size(),
-                              sizeof(MeshVertex), remap.data());
-    MeshPart out;
-    out.first_index = uint32_t(mesh.indices.size());
-    out.index_count = uint32_t(stream.size());
-    out.diffuse_rgb = part.diffuse_rgb;
-    out.texture = has_uv ? part.texture : -1;
-    for (unsigned int r : remap) mesh.indices.push_back(uint32_t(base + r));
-    mesh.parts.push_back(out);
+    append_part(mesh, parts[i], stream);
   }
   return mesh;
 }
 
 // ---- [import] -----------------------------------------------------------------------------------
 
-core::Result<Mesh> import_obj(const ObjModel& model, std::span<const ObjMaterial> materials,
-                              const TextureSource& textures, const Matrix3& rotation,
-                              const ImportOptions& options, std::vector<std::string>* notes) {
-  const Matrix3 turn = multiply(options.extra_rotation, rotation);
-  const bool mirrored = determinant(turn) < 0;
+namespace {
 
-  std::vector<Vec3f> positions(model.positions.size());
-  for (size_t i = 0; i < positions.size(); ++i) positions[i] = rotate(turn, model.positions[i]);
-
-  // what each usemtl name looks like; unknown names and faces before any usemtl get grey
+// What faces before any usemtl, and usemtl names no MTL defines, look like.
+const ObjMaterial& default_material() {
   static const ObjMaterial kDefault{"", {0.7f, 0.7f, 0.7f}, 1, ""};
+  return kDefault;
+}
+
+// What each usemtl name looks like.
+std::vector<const ObjMaterial*> materials_in_use(const ObjModel& model,
+                                                 std::span<const ObjMaterial> materials) {
   std::map<std::string, const ObjMaterial*, std::less<>> by_name;
   for (const ObjMaterial& m : materials) by_name.emplace(m.name, &m);
-  std::vector<const ObjMaterial*> used(model.materials.size(), &kDefault);
+  std::vector<const ObjMaterial*> used(model.materials.size(), &default_material());
   for (size_t i = 0; i < used.size(); ++i)
     if (auto it = by_name.find(model.materials[i]); it != by_name.end()) used[i] = it->second;
+  return used;
+}
 
-  std::vector<Texture> loaded;
-  std::map<std::string, int> texture_index;  // map_Kd name -> loaded index, -1 failed
-  auto texture_for = [&](const ObjMaterial& m) {
-    if (m.diffuse_map.empty() || !textures) return -1;
-    auto it = texture_index.find(m.diffuse_map);
-    if (it != texture_index.end()) return it->second;
-    auto t = textures(m.diffuse_map);
+// Loads each map_Kd texture once; a failure is noted and leaves its parts plain.
+class TextureLoader {
+ public:
+  TextureLoader(const TextureSource& textures, std::vector<std::string>* notes)
+      : textures_(textures), notes_(notes) {}
+
+  // Index into loaded(), -1 for a material without a texture or one that failed to load.
+  int index_of(const ObjMaterial& m) {
+    if (m.diffuse_map.empty() || !textures_) return -1;
+    auto it = index_.find(m.diffuse_map);
+    if (it != index_.end()) return it->second;
+    auto t = textures_(m.diffuse_map);
     int index = -1;
     if (t) {
-      index = int(loaded.size());
-      loaded.push_back(std::move(*t));
-    } else if (notes) {
-      notes->push_back(t.error().message() + " (drawn in its plain colour)");
+      index = int(loaded_.size());
+      loaded_.push_back(std::move(*t));
+    } else if (notes_) {
+      notes_->push_back(t.error().message() + " (drawn in its plain colour)");
     }
-    texture_index.emplace(m.diffuse_map, index);
+    index_.emplace(m.diffuse_map, index);
     return index;
-  };
-
-  bool any_opaque = false;
-  for (const ObjTriangle& t : model.triangles) {
-    const ObjMaterial* m = t.material >= 0 ? used[size_t(t.material)] : &kDefault;
-    if (m->opacity >= options.min_opacity) any_opaque = true;
   }
+  std::vector<Texture>& loaded() { return loaded_; }
 
-  // one part per distinct look: materials that only differ by name share a part
+ private:
+  const TextureSource& textures_;
+  std::vector<std::string>* notes_;
+  std::vector<Texture> loaded_;
+  std::map<std::string, int> index_;  // map_Kd name -> loaded index, -1 failed
+};
+
+// The triangle's corners, turned; nullopt when it has no area. The winding follows the
+// model's own normals where it has them, so that faces exported inside out still face
+// outwards.
+std::optional<std::array<WeldVertex, 3>> oriented_corners(const ObjModel& model,
+                                                          const ObjTriangle& t,
+                                                          const std::vector<Vec3f>& positions,
+                                                          const Matrix3& turn, bool textured) {
+  std::array<WeldVertex, 3> c{};
+  for (int k = 0; k < 3; ++k) {
+    const ObjCorner& corner = t.corners[k];
+    const Vec3f& p = positions[size_t(corner.position)];
+    c[k] = {p[0], p[1], p[2], 0, 0};
+    if (textured && corner.uv >= 0) {
+      const auto& uv = model.uvs[size_t(corner.uv)];
+      c[k].u = uv[0];
+      c[k].v = 1 - uv[1];
+    }
+  }
+  const Vec3f a{c[0].x, c[0].y, c[0].z};
+  const Vec3f fn =
+      cross(sub(Vec3f{c[1].x, c[1].y, c[1].z}, a), sub(Vec3f{c[2].x, c[2].y, c[2].z}, a));
+  if (fn[0] == 0 && fn[1] == 0 && fn[2] == 0) return std::nullopt;
+  bool flip = determinant(turn) < 0;
+  const auto& k0 = t.corners[0];
+  const auto& k1 = t.corners[1];
+  const auto& k2 = t.corners[2];
+  if (k0.normal >= 0 && k1.normal >= 0 && k2.normal >= 0) {
+    Vec3f n{};
+    for (int a2 = 0; a2 < 3; ++a2)
+      n[a2] = model.normals[size_t(k0.normal)][a2] + model.normals[size_t(k1.normal)][a2] +
+              model.normals[size_t(k2.normal)][a2];
+    const float d = dot(rotate(turn, n), fn);
+    if (d != 0) flip = d < 0;
+  }
+  if (flip) std::swap(c[1], c[2]);
+  return c;
+}
+
+// The model's triangles, turned, one part per distinct look: materials that only differ by
+// name share a part. Parts more transparent than min_opacity are left out unless nothing
+// else is opaque.
+std::vector<PartBuild> build_parts(const ObjModel& model, std::span<const ObjMaterial> materials,
+                                   const Matrix3& turn, float min_opacity,
+                                   TextureLoader& textures) {
+  std::vector<Vec3f> positions(model.positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) positions[i] = rotate(turn, model.positions[i]);
+  const std::vector<const ObjMaterial*> used = materials_in_use(model, materials);
+  auto material_of = [&](const ObjTriangle& t) {
+    return t.material >= 0 ? used[size_t(t.material)] : &default_material();
+  };
+  bool any_opaque = false;
+  for (const ObjTriangle& t : model.triangles)
+    if (material_of(t)->opacity >= min_opacity) any_opaque = true;
+
   std::map<std::tuple<int, int, int, int>, size_t> part_of_look;
   std::vector<PartBuild> parts;
   for (const ObjTriangle& t : model.triangles) {
-    const ObjMaterial* m = t.material >= 0 ? used[size_t(t.material)] : &kDefault;
-    if (any_opaque && m->opacity < options.min_opacity) continue;
-    const int texture = texture_for(*m);
+    const ObjMaterial* m = material_of(t);
+    if (any_opaque && m->opacity < min_opacity) continue;
+    const int texture = textures.index_of(*m);
     auto q = [](float c) { return int(std::lround(c * 255)); };
     const auto look = std::tuple{texture, texture >= 0 ? 0 : q(m->diffuse_rgb[0]),
                                  texture >= 0 ? 0 : q(m->diffuse_rgb[1]),
@@ -518,51 +612,20 @@ core::Result<Mesh> import_obj(const ObjModel& model, std::span<const ObjMaterial
     if (inserted) {
       parts.push_back({});
       parts.back().texture = texture;
-      parts.back().rgb = texture >= 0 ? mean_colour(loaded[size_t(texture)]) : m->diffuse_rgb;
+      parts.back().rgb =
+          texture >= 0 ? mean_colour(textures.loaded()[size_t(texture)]) : m->diffuse_rgb;
     }
+    const auto c = oriented_corners(model, t, positions, turn, texture >= 0);
+    if (!c) continue;
     PartBuild& part = parts[it->second];
-
-    std::array<WeldVertex, 3> c{};
-    for (int k = 0; k < 3; ++k) {
-      const ObjCorner& corner = t.corners[k];
-      const Vec3f& p = positions[size_t(corner.position)];
-      c[k] = {p[0], p[1], p[2], 0, 0};
-      if (texture >= 0 && corner.uv >= 0) {
-        const auto& uv = model.uvs[size_t(corner.uv)];
-        c[k].u = uv[0];
-        c[k].v = 1 - uv[1];
-      }
-    }
-    const Vec3f a{c[0].x, c[0].y, c[0].z};
-    const Vec3f fn =
-        cross(sub(Vec3f{c[1].x, c[1].y, c[1].z}, a), sub(Vec3f{c[2].x, c[2].y, c[2].z}, a));
-    if (fn[0] == 0 && fn[1] == 0 && fn[2] == 0) continue;
-    // the winding follows the model's own normals where it has them, so that faces
-    // exported inside out still face outwards
-    bool flip = mirrored;
-    const auto& k0 = t.corners[0];
-    const auto& k1 = t.corners[1];
-    const auto& k2 = t.corners[2];
-    if (k0.normal >= 0 && k1.normal >= 0 && k2.normal >= 0) {
-      Vec3f n{};
-      for (int a2 = 0; a2 < 3; ++a2)
-        n[a2] = model.normals[size_t(k0.normal)][a2] + model.normals[size_t(k1.normal)][a2] +
-                model.normals[size_t(k2.normal)][a2];
-      const float d = dot(rotate(turn, n), fn);
-      if (d != 0) flip = d < 0;
-    }
-    if (flip) std::swap(c[1], c[2]);
-    part.corners.insert(part.corners.end(), c.begin(), c.end());
+    part.corners.insert(part.corners.end(), c->begin(), c->end());
   }
+  return parts;
+}
 
-  std::vector<double> part_areas;
-  for (PartBuild& part : parts) {
-    part_areas.push_back(surface_area(part.corners));
-    weld(part);
-  }
-  const size_t budget = size_t(std::max(options.triangle_budget, 1));
-  std::vector<std::vector<WeldVertex>> survivors = simplify_parts(parts, part_areas, budget);
-
+// The surviving triangles of each part as finish_mesh takes them; empty parts are left out.
+std::vector<RawPart> raw_parts(const std::vector<PartBuild>& parts,
+                               const std::vector<std::vector<WeldVertex>>& survivors) {
   std::vector<RawPart> raw;
   for (size_t i = 0; i < parts.size(); ++i) {
     if (survivors[i].empty()) continue;
@@ -575,10 +638,11 @@ core::Result<Mesh> import_obj(const ObjModel& model, std::span<const ObjMaterial
     }
     raw.push_back(std::move(r));
   }
-  Mesh mesh = finish_mesh(raw, std::move(loaded), options.crease_angle_deg);
-  if (mesh.indices.empty()) return core::Error{"", "the model has no drawable triangles"};
+  return raw;
+}
 
-  // textures that only dropped parts used would be dead weight in the cache
+// Textures that only dropped parts used would be dead weight in the cache.
+void drop_unused_textures(Mesh& mesh) {
   std::vector<int> new_index(mesh.textures.size(), -1);
   std::vector<Texture> kept;
   for (MeshPart& p : mesh.parts) {
@@ -591,8 +655,74 @@ core::Result<Mesh> import_obj(const ObjModel& model, std::span<const ObjMaterial
     p.texture = slot;
   }
   mesh.textures = std::move(kept);
+}
+
+}  // namespace
+
+core::Result<Mesh> import_obj(const ObjModel& model, std::span<const ObjMaterial> materials,
+                              const TextureSource& textures, const Matrix3& rotation,
+                              const ImportOptions& options, std::vector<std::string>* notes) {
+  const Matrix3 turn = multiply(options.extra_rotation, rotation);
+  TextureLoader loader(textures, notes);
+  std::vector<PartBuild> parts = build_parts(model, materials, turn, options.min_opacity, loader);
+
+  std::vector<double> part_areas;
+  for (PartBuild& part : parts) {
+    part_areas.push_back(surface_area(part.corners));
+    weld(part);
+  }
+  const size_t budget = size_t(std::max(options.triangle_budget, 1));
+  std::vector<std::vector<WeldVertex>> survivors = simplify_parts(parts, part_areas, budget);
+
+  const std::vector<RawPart> raw = raw_parts(parts, survivors);
+  Mesh mesh = finish_mesh(raw, std::move(loader.loaded()), options.crease_angle_deg);
+  if (mesh.indices.empty()) return core::Error{"", "the model has no drawable triangles"};
+  drop_unused_textures(mesh);
   return mesh;
 }
+
+namespace {
+
+// The materials of the archive's MTL members, map_Kd names resolved to archive members; an
+// MTL that cannot be read or parsed is noted and skipped.
+std::vector<ObjMaterial> read_materials(const Sh3fArchive& archive,
+                                        const std::vector<std::string>& libraries,
+                                        std::vector<std::string>& notes) {
+  std::vector<ObjMaterial> materials;
+  for (const std::string& member : libraries) {
+    auto bytes = archive.read(member);
+    if (!bytes) {
+      notes.push_back(bytes.error().message());
+      continue;
+    }
+    auto parsed =
+        parse_mtl(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()),
+                  archive.file_name() + ":" + member);
+    if (!parsed) {
+      notes.push_back(parsed.error().message());
+      continue;
+    }
+    // a texture name is relative to its own MTL file; authoring tools sometimes wrote
+    // absolute paths of their own disks, whose file name may still sit beside the MTL
+    for (auto& m : *parsed) {
+      if (!m.diffuse_map.empty()) {
+        std::string resolved = resolve_member(member_folder(member), m.diffuse_map);
+        if (!archive.contains(resolved)) {
+          std::string base = m.diffuse_map;
+          std::replace(base.begin(), base.end(), '\\', '/');
+          base = base.substr(base.find_last_of('/') + 1);
+          const std::string beside = member_folder(member) + base;
+          if (archive.contains(beside)) resolved = beside;
+        }
+        m.diffuse_map = resolved;
+      }
+      materials.push_back(std::move(m));
+    }
+  }
+  return materials;
+}
+
+}  // namespace
 
 core::Result<ImportedModel> import_catalog_model(const Sh3fArchive& archive,
                                                  const CatalogEntry& entry,
@@ -624,38 +754,7 @@ core::Result<ImportedModel> import_catalog_model(const Sh3fArchive& archive,
       libraries.push_back(member);
   }
 
-  std::vector<ObjMaterial> materials;
-  for (const std::string& member : libraries) {
-    auto bytes = archive.read(member);
-    if (!bytes) {
-      out.notes.push_back(bytes.error().message());
-      continue;
-    }
-    auto parsed =
-        parse_mtl(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()),
-                  archive.file_name() + ":" + member);
-    if (!parsed) {
-      out.notes.push_back(parsed.error().message());
-      continue;
-    }
-    // a texture name is relative to its own MTL file; authoring tools sometimes wrote
-    // absolute paths of their own disks, whose file name may still sit beside the MTL
-    for (auto& m : *parsed) {
-      if (!m.diffuse_map.empty()) {
-        std::string resolved = resolve_member(member_folder(member), m.diffuse_map);
-        if (!archive.contains(resolved)) {
-          std::string base = m.diffuse_map;
-          std::replace(base.begin(), base.end(), '\\', '/');
-          base = base.substr(base.find_last_of('/') + 1);
-          const std::string beside = member_folder(member) + base;
-          if (archive.contains(beside)) resolved = beside;
-        }
-        m.diffuse_map = resolved;
-      }
-      materials.push_back(std::move(m));
-    }
-  }
-
+  std::vector<ObjMaterial> materials = read_materials(archive, libraries, out.notes);
   const TextureSource textures = [&](const std::string& member) -> core::Result<Texture> {
     auto bytes = archive.read(member);
     if (!bytes) return bytes.error();

@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 
+#include "core/common/clock.h"
 #include "core/common/json_view.h"
 #include "core/common/rng.h"
 #include "sim/render/mesh_cache.h"
@@ -117,7 +118,7 @@ class MeshLibraryLoader {
         cache_(spec.cache_dir.empty() ? default_cache_dir() : spec.cache_dir) {}
 
   std::shared_ptr<MeshLibrary> run() {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = core::SteadyClock::now();
     lib_ = std::make_shared<MeshLibrary>();
     lib_->unknown_ = unit_box();
 
@@ -156,7 +157,7 @@ class MeshLibraryLoader {
       lib_->entries_.emplace(category.name, std::move(entry));
     }
     lib_->stats_.load_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        core::ms_since(start);
     return lib_;
   }
 

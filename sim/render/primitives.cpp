@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 
+#include "core/common/geometry.h"
 #include "sim/render/mesh_import.h"
 
 namespace cogddn::sim {
@@ -17,6 +18,8 @@ namespace {
 
 using P = std::array<float, 3>;
 using Rgb = std::array<float, 3>;
+using core::cross;
+using core::dot;
 
 constexpr Rgb kWood{0.56f, 0.39f, 0.23f};
 constexpr Rgb kDarkWood{0.33f, 0.22f, 0.13f};
@@ -43,12 +46,6 @@ enum class Axis { X = 0, Y = 1, Z = 2 };
 
 P sub(const P& a, const P& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-P cross(const P& a, const P& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-float dot(const P& a, const P& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 // Accumulates triangles by colour. Every solid is made of faces that are oriented outwards

@@ -1,6 +1,7 @@
 // Sections: [colours] palettes and material colours, [builder] vertex/chunk bookkeeping,
-// [walls] faces with holes cut, [openings] door and window frames, [rooms] floors and
-// ceilings, [objects] meshes placed in their boxes, [portals] the room graph.
+// [walls] faces with holes cut, [openings] door and window frames, [objects] meshes placed
+// in their boxes, [scene] build_scene's stages: labels, walls, openings, rooms (floors and
+// ceilings), objects, portals (the room graph).
 #include "sim/render/scene_builder.h"
 
 #include <meshoptimizer.h>
@@ -86,12 +87,6 @@ constexpr double kCornerGapM = 0.01;  // frames stop this short of a wall's ends
 
 // [builder] ---------------------------------------------------------------------------
 
-Vec3 cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(Vec3 a, Vec3 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
 Vec3 normalized(Vec3 v, Vec3 fallback) {
   const double n = v.norm();
   return n > 1e-12 ? v * (1.0 / n) : fallback;
@@ -178,7 +173,7 @@ class Builder {
     // Wind counter-clockwise about the normal in the GL frame, where culling happens.
     const Vec3 g0 = unity_to_gl(corners[0]), g1 = unity_to_gl(corners[1]),
                g2 = unity_to_gl(corners[2]);
-    const bool ccw = dot(cross(g1 - g0, g2 - g0), n_gl) > 0;
+    const bool ccw = (g1 - g0).cross(g2 - g0).dot(n_gl) > 0;
     const int b = batch(-1, true);
     if (ccw) {
       triangle(b, v[0], v[1], v[2]);
@@ -414,32 +409,29 @@ void add_object(Builder& b, const Object& o, const Mesh& mesh, uint32_t id,
   }
 }
 
-}  // namespace
+// [scene] -----------------------------------------------------------------------------
 
-std::array<float, 3> shade(std::array<float, 3> rgb, core::Vec3 normal_gl) {
-  // A key light from above and to one side, half-Lambert so that no face goes black and the
-  // four wall orientations all differ; a sky-over-ground hemisphere term; ambient.
-  static const Vec3 key = normalized({0.5, 0.75, 0.25}, {0, 1, 0});
-  const Vec3 n = normalized(normal_gl, {0, 1, 0});
-  const double key_term = 0.5 + 0.5 * dot(n, key);
-  const double sky_term = 0.5 + 0.5 * n.y;
-  const double light = 0.38 + 0.5 * key_term + 0.17 * sky_term;
-  return {float(std::min(1.0, rgb[0] * light)), float(std::min(1.0, rgb[1] * light)),
-          float(std::min(1.0, rgb[2] * light))};
-}
-
-SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
-                          const core::CategoryTable& categories) {
-  Builder b;
+// What build_scene's stages share: the house, its rooms by id, its openings in the world.
+struct SceneContext {
+  const House& house;
   std::map<std::string, int> room_index;
-  for (size_t r = 0; r < house.rooms.size(); ++r) room_index.emplace(house.rooms[r].id, int(r));
-  auto index_of_room = [&](const std::string& id) {
+  std::vector<std::optional<HoleWorld>> door_holes, window_holes;
+
+  explicit SceneContext(const House& h) : house(h) {
+    for (size_t r = 0; r < house.rooms.size(); ++r) room_index.emplace(house.rooms[r].id, int(r));
+    for (const WallHole& d : house.doors) door_holes.push_back(hole_world(d, house));
+    for (const WallHole& w : house.windows) window_holes.push_back(hole_world(w, house));
+  }
+  // -1 when `id` names no room
+  int room_of(const std::string& id) const {
     auto it = room_index.find(id);
     return it == room_index.end() ? -1 : it->second;
-  };
+  }
+};
 
-  // [labels] in id order: objects, doors, windows, walls, floors, ceilings
-  std::vector<core::InstanceLabel>& labels = b.geometry.labels;
+// [labels] in id order: objects, doors, windows, walls, floors, ceilings
+void add_labels(std::vector<core::InstanceLabel>& labels, const House& house,
+                const core::CategoryTable& categories) {
   for (size_t i = 0; i < house.objects.size(); ++i)
     labels.push_back({object_instance_id(i), core::InstanceKind::Object, house.objects[i].category,
                       house.objects[i].id});
@@ -460,21 +452,28 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
     labels.push_back({floor_instance_id(r), core::InstanceKind::Floor, "Floor", ""});
   for (size_t r = 0; r < house.rooms.size(); ++r)
     labels.push_back({ceiling_instance_id(r), core::InstanceKind::Ceiling, "Ceiling", ""});
+}
 
-  // [walls]
-  std::vector<std::optional<HoleWorld>> door_holes, window_holes;
-  for (const WallHole& d : house.doors) door_holes.push_back(hole_world(d, house));
-  for (const WallHole& w : house.windows) window_holes.push_back(hole_world(w, house));
-  std::vector<double> ceiling_y(house.rooms.size(), 0.0);
-  double tallest_wall = 0;
+// How high the walls reach: a room's ceiling sits on its tallest wall, or on the house's.
+struct WallHeights {
+  std::vector<double> room_top_y;
+  double tallest = 0;
+};
+
+// [walls] each wall's face with its door and window holes cut
+WallHeights add_walls(Builder& b, const SceneContext& s) {
+  const House& house = s.house;
+  WallHeights heights;
+  heights.room_top_y.assign(house.rooms.size(), 0.0);
   for (size_t w = 0; w < house.walls.size(); ++w) {
     const Wall& wall = house.walls[w];
-    const int r = index_of_room(wall.room_id);
+    const int r = s.room_of(wall.room_id);
     const Room* room = r >= 0 ? &house.rooms[size_t(r)] : nullptr;
     auto frame = wall_frame(wall, house, room);
     if (!frame) continue;
-    tallest_wall = std::max(tallest_wall, frame->top_y);
-    if (r >= 0) ceiling_y[size_t(r)] = std::max(ceiling_y[size_t(r)], frame->top_y);
+    heights.tallest = std::max(heights.tallest, frame->top_y);
+    if (r >= 0)
+      heights.room_top_y[size_t(r)] = std::max(heights.room_top_y[size_t(r)], frame->top_y);
     if (wall_is_empty(wall)) continue;
     std::vector<WallRect> holes;
     auto collect = [&](const std::vector<WallHole>& list,
@@ -483,8 +482,8 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
         if ((list[j].wall0 == wall.id || list[j].wall1 == wall.id) && world[j])
           if (auto rect = hole_on_wall(*world[j], *frame)) holes.push_back(*rect);
     };
-    collect(house.doors, door_holes);
-    collect(house.windows, window_holes);
+    collect(house.doors, s.door_holes);
+    collect(house.windows, s.window_holes);
     const bool outside = exterior_face(wall);
     const ChunkRooms mode = outside  ? ChunkRooms::Exterior
                             : r >= 0 ? ChunkRooms::Listed
@@ -499,34 +498,42 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
              n, albedo, wall_instance_id(w));
     b.end_chunk();
   }
+  return heights;
+}
 
-  // [openings]
-  auto opening_rooms = [&](const WallHole& h) {
-    std::vector<int> rooms;
-    for (const std::string& id : {h.room0, h.room1}) {
-      const int r = index_of_room(id);
-      if (r < 0) return std::vector<int>{};
-      if (std::find(rooms.begin(), rooms.end(), r) == rooms.end()) rooms.push_back(r);
-    }
-    return rooms;
-  };
-  auto opening_frame =
-      [&](const WallHole& h,
-          const HoleWorld& world) -> std::optional<std::pair<WallFrame, WallRect>> {
-    const Wall* wall0 = house.find_wall(h.wall0);
-    if (!wall0) return std::nullopt;
-    const int r = index_of_room(wall0->room_id);
-    auto frame = wall_frame(*wall0, house, r >= 0 ? &house.rooms[size_t(r)] : nullptr);
-    if (!frame) return std::nullopt;
-    auto rect = hole_on_wall(world, *frame);
-    if (!rect) return std::nullopt;
-    return std::pair{*frame, *rect};
-  };
+// The rooms a door or window joins; empty when either side is not a known room.
+std::vector<int> opening_rooms(const SceneContext& s, const WallHole& h) {
+  std::vector<int> rooms;
+  for (const std::string& id : {h.room0, h.room1}) {
+    const int r = s.room_of(id);
+    if (r < 0) return std::vector<int>{};
+    if (std::find(rooms.begin(), rooms.end(), r) == rooms.end()) rooms.push_back(r);
+  }
+  return rooms;
+}
+
+// An opening's place on the face of its first wall.
+std::optional<std::pair<WallFrame, WallRect>> opening_frame(const SceneContext& s,
+                                                            const WallHole& h,
+                                                            const HoleWorld& world) {
+  const Wall* wall0 = s.house.find_wall(h.wall0);
+  if (!wall0) return std::nullopt;
+  const int r = s.room_of(wall0->room_id);
+  auto frame = wall_frame(*wall0, s.house, r >= 0 ? &s.house.rooms[size_t(r)] : nullptr);
+  if (!frame) return std::nullopt;
+  auto rect = hole_on_wall(world, *frame);
+  if (!rect) return std::nullopt;
+  return std::pair{*frame, *rect};
+}
+
+// [openings] door frames and leaves, window frames and panes
+void add_openings(Builder& b, const SceneContext& s) {
+  const House& house = s.house;
   for (size_t j = 0; j < house.doors.size(); ++j) {
-    if (!door_holes[j]) continue;
-    auto placed = opening_frame(house.doors[j], *door_holes[j]);
+    if (!s.door_holes[j]) continue;
+    auto placed = opening_frame(s, house.doors[j], *s.door_holes[j]);
     if (!placed) continue;
-    const std::vector<int> rooms = opening_rooms(house.doors[j]);
+    const std::vector<int> rooms = opening_rooms(s, house.doors[j]);
     b.begin_chunk(rooms.empty() ? ChunkRooms::Anywhere : ChunkRooms::Listed, rooms);
     add_frame(b, placed->first, placed->second, kDoorFrame, door_instance_id(j));
     const double openness = door_openness(house.doors[j]);
@@ -534,17 +541,19 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
     b.end_chunk();
   }
   for (size_t j = 0; j < house.windows.size(); ++j) {
-    if (!window_holes[j]) continue;
-    auto placed = opening_frame(house.windows[j], *window_holes[j]);
+    if (!s.window_holes[j]) continue;
+    auto placed = opening_frame(s, house.windows[j], *s.window_holes[j]);
     if (!placed) continue;
-    const std::vector<int> rooms = opening_rooms(house.windows[j]);
+    const std::vector<int> rooms = opening_rooms(s, house.windows[j]);
     b.begin_chunk(rooms.empty() ? ChunkRooms::Anywhere : ChunkRooms::Listed, rooms);
     add_frame(b, placed->first, placed->second, kWindowFrame, window_instance_id(j));
     add_window_pane(b, placed->first, placed->second, window_instance_id(j));
     b.end_chunk();
   }
+}
 
-  // [rooms]
+// [rooms] each room's floor and ceiling
+void add_rooms(Builder& b, const House& house, const WallHeights& heights) {
   const Rgb ceiling_albedo =
       json_color(house.procedural_parameters, "ceilingMaterial").value_or(kCeilingDefault);
   for (size_t r = 0; r < house.rooms.size(); ++r) {
@@ -552,7 +561,9 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
     std::vector<Vec2> outline;
     for (const Vec3& p : room.floor_polygon) outline.push_back(p.xz());
     const auto triangles = triangulate_polygon(outline);
-    const double top = ceiling_y[r] > 0 ? ceiling_y[r] : tallest_wall > 0 ? tallest_wall : 2.5;
+    const double top = heights.room_top_y[r] > 0 ? heights.room_top_y[r]
+                       : heights.tallest > 0     ? heights.tallest
+                                                 : 2.5;
     const Rgb floor_albedo =
         json_color(room.extra, "floorMaterial")
             .value_or(floor_palette(room.room_type, material_name(room.extra, "floorMaterial")));
@@ -579,42 +590,72 @@ SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
       b.end_chunk();
     }
   }
+}
 
-  // [objects]
+// [objects] each object's mesh, in a chunk of the room it stands in
+void add_objects(Builder& b, const SceneContext& s, const MeshLookup& meshes) {
   std::map<const Mesh*, int> texture_base;
-  for (size_t i = 0; i < house.objects.size(); ++i) {
-    const Object& o = house.objects[i];
-    const Room* room = house.room_at(o.position.xz());
-    const int r = room ? index_of_room(room->id) : -1;
+  for (size_t i = 0; i < s.house.objects.size(); ++i) {
+    const Object& o = s.house.objects[i];
+    const Room* room = s.house.room_at(o.position.xz());
+    const int r = room ? s.room_of(room->id) : -1;
     b.begin_chunk(r >= 0 ? ChunkRooms::Listed : ChunkRooms::Anywhere,
                   r >= 0 ? std::vector<int>{r} : std::vector<int>{});
     add_object(b, o, meshes(o.category, o.id), object_instance_id(i), texture_base);
     b.end_chunk();
   }
+}
 
-  // [portals]
-  RoomGraph& graph = b.geometry.rooms;
+// [portals] the room graph: doors, and empty walls, between two rooms
+void add_portals(RoomGraph& graph, const SceneContext& s) {
+  const House& house = s.house;
   for (const Room& room : house.rooms) {
     std::vector<Vec2> outline;
     for (const Vec3& p : room.floor_polygon) outline.push_back(p.xz());
     graph.polygons.push_back(std::move(outline));
   }
   for (size_t j = 0; j < house.doors.size(); ++j) {
-    const int r0 = index_of_room(house.doors[j].room0), r1 = index_of_room(house.doors[j].room1);
-    if (door_holes[j] && r0 >= 0 && r1 >= 0 && r0 != r1)
-      graph.portals.push_back({door_holes[j]->p0, door_holes[j]->p1, r0, r1});
+    const int r0 = s.room_of(house.doors[j].room0), r1 = s.room_of(house.doors[j].room1);
+    if (s.door_holes[j] && r0 >= 0 && r1 >= 0 && r0 != r1)
+      graph.portals.push_back({s.door_holes[j]->p0, s.door_holes[j]->p1, r0, r1});
   }
   for (const Wall& wall : house.walls) {
     if (!wall_is_empty(wall)) continue;
-    const int r = index_of_room(wall.room_id);
+    const int r = s.room_of(wall.room_id);
     if (r < 0) continue;
     auto frame = wall_frame(wall, house, &house.rooms[size_t(r)]);
     if (!frame) continue;
     const Vec2 beyond = frame->start + frame->dir * (0.5 * frame->length) - frame->normal * 0.05;
     const Room* other = house.room_at(beyond);
     if (other && other->id != wall.room_id)
-      graph.portals.push_back({wall.start(), wall.end(), r, index_of_room(other->id)});
+      graph.portals.push_back({wall.start(), wall.end(), r, s.room_of(other->id)});
   }
+}
+
+}  // namespace
+
+std::array<float, 3> shade(std::array<float, 3> rgb, core::Vec3 normal_gl) {
+  // A key light from above and to one side, half-Lambert so that no face goes black and the
+  // four wall orientations all differ; a sky-over-ground hemisphere term; ambient.
+  static const Vec3 key = normalized({0.5, 0.75, 0.25}, {0, 1, 0});
+  const Vec3 n = normalized(normal_gl, {0, 1, 0});
+  const double key_term = 0.5 + 0.5 * n.dot(key);
+  const double sky_term = 0.5 + 0.5 * n.y;
+  const double light = 0.38 + 0.5 * key_term + 0.17 * sky_term;
+  return {float(std::min(1.0, rgb[0] * light)), float(std::min(1.0, rgb[1] * light)),
+          float(std::min(1.0, rgb[2] * light))};
+}
+
+SceneGeometry build_scene(const House& house, const MeshLookup& meshes,
+                          const core::CategoryTable& categories) {
+  Builder b;
+  const SceneContext scene(house);
+  add_labels(b.geometry.labels, house, categories);
+  const WallHeights heights = add_walls(b, scene);
+  add_openings(b, scene);
+  add_rooms(b, house, heights);
+  add_objects(b, scene, meshes);
+  add_portals(b.geometry.rooms, scene);
   return std::move(b.geometry);
 }
 

@@ -59,18 +59,14 @@ inline Axes camera_axes(const SyntheticCamera& cam) {
           level_forward * std::cos(pitch) - world_up * std::sin(pitch)};
 }
 
-inline double dot(core::Vec3 a, core::Vec3 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
 // Ray parameter of the first hit with a box from outside it; +inf for a miss.
 inline double hit_box(const SceneBox& box, core::Vec3 origin, core::Vec3 dir) {
   const double yaw = core::deg_to_rad(box.yaw_deg);
   const core::Vec3 axis_x{std::cos(yaw), 0, -std::sin(yaw)};
   const core::Vec3 axis_z{std::sin(yaw), 0, std::cos(yaw)};
   const core::Vec3 rel = origin - box.center;
-  const double o[3] = {dot(rel, axis_x), rel.y, dot(rel, axis_z)};
-  const double d[3] = {dot(dir, axis_x), dir.y, dot(dir, axis_z)};
+  const double o[3] = {rel.dot(axis_x), rel.y, rel.dot(axis_z)};
+  const double d[3] = {dir.dot(axis_x), dir.y, dir.dot(axis_z)};
   const double half[3] = {box.size.x / 2, box.size.y / 2, box.size.z / 2};
   double t_near = -std::numeric_limits<double>::infinity();
   double t_far = std::numeric_limits<double>::infinity();

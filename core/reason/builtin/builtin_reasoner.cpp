@@ -1,17 +1,13 @@
 #include "core/reason/builtin/builtin_reasoner.h"
 
 #include <algorithm>
-#include <chrono>
 
+#include "core/common/clock.h"
 #include "core/reason/builtin/geometry_text.h"
 
 namespace cogddn::core {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string detections_text(const std::vector<Detection>& dets) {
   std::string out;
@@ -48,7 +44,7 @@ BuiltinReasoner::BuiltinReasoner(std::shared_ptr<const DemandMatcher> matcher,
     : matcher_(std::move(matcher)), spec_(std::move(spec)), table_(&table) {}
 
 MatchOutput BuiltinReasoner::match(const MatchInput& in) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   std::vector<std::string> visible;
   for (const Detection& d : in.view.detections) visible.push_back(d.category);
   const MatchResult r = matcher_->match(in.demand, visible);
@@ -85,7 +81,7 @@ const KbMatch* BuiltinReasoner::deciding_example(const std::vector<KbMatch>& exa
 }
 
 Thought BuiltinReasoner::explore(const ExploreInput& in) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   Thought t;
   if (const KbMatch* m = deciding_example(in.examples)) {
     t.description = "Nothing in view satisfies the demand. This situation is close (distance " +
@@ -110,7 +106,7 @@ Thought BuiltinReasoner::explore(const ExploreInput& in) {
 }
 
 Thought BuiltinReasoner::exploit(const ExploitInput& in) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   Thought t;
   const KbMatch* m = deciding_example(in.examples);
   // A past experience may steer, but only the present view can say "within reach".
@@ -145,7 +141,7 @@ Thought BuiltinReasoner::exploit(const ExploitInput& in) {
 }
 
 Thought BuiltinReasoner::reflect(const ReflectInput& in) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   Thought t = reflect_plan(in, spec_.reflect);
   t.exchanges.push_back(builtin_exchange(
       "reflect",

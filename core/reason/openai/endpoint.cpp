@@ -10,17 +10,12 @@
 #include <set>
 #include <thread>
 
+#include "core/common/clock.h"
 #include "core/common/utf8.h"
 
 namespace cogddn::core {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // Servers that rejected json_schema, by base URL: remembered for the whole process.
 std::mutex g_capability_mu;
@@ -190,7 +185,7 @@ ChatResult Endpoint::attempt_once(const std::string& body, double& retry_after_h
 
 ChatResult Endpoint::complete(const Json& request) {
   const std::string body = request.dump();
-  const auto t0 = Clock::now();
+  const auto t0 = SteadyClock::now();
   std::lock_guard<std::mutex> lock(mu_);
   if (spec_.cache)
     if (auto cached = spec_.cache->find(url_, body)) {

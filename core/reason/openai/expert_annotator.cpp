@@ -2,6 +2,7 @@
 
 #include "core/kb/entry.h"
 #include "core/reason/openai/model_chat.h"
+#include "core/reason/openai/reasoner_factory.h"
 #include "core/reason/openai/reply_parser.h"
 #include "core/reason/openai/request_builder.h"
 #include "core/reason/openai/response_cache.h"
@@ -13,17 +14,11 @@ Result<std::unique_ptr<ExpertAnnotator>> ExpertAnnotator::create(const ModelBack
   if (s.model.model.empty())
     return Error{"model",
                  "the annotator needs a model (--model NAME or \"model\" in --reasoner-config)"};
-  auto prompts = shared_prompt_set(s.prompts_dir);
-  if (!prompts) return prompts.error();
-  std::shared_ptr<ResponseCache> cache;
-  if (s.cache_dir && !s.cache_dir->empty()) {
-    auto c = shared_response_cache(*s.cache_dir);
-    if (!c) return c.error();
-    cache = *c;
-  }
-  auto endpoint = Endpoint::create({s.model.base_url, s.model.api_key_env, s.connection, cache});
+  auto shared = open_model_backend(s);
+  if (!shared) return shared.error();
+  auto endpoint = make_endpoint(s.model, *shared);
   if (!endpoint) return endpoint.error();
-  return std::unique_ptr<ExpertAnnotator>(new ExpertAnnotator(s.model, *endpoint, *prompts));
+  return std::unique_ptr<ExpertAnnotator>(new ExpertAnnotator(s.model, *endpoint, shared->prompts));
 }
 
 Result<ExpertAnnotation> ExpertAnnotator::annotate(const Frame& frame, const std::string& demand,

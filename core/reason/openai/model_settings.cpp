@@ -26,8 +26,7 @@ std::string base_url_of(const JsonView& v) {
   std::string url = v.str();
   if (url.rfind("http://", 0) != 0 && url.rfind("https://", 0) != 0)
     v.fail("expected a URL starting with http:// or https://, got \"" + url + "\"");
-  while (!url.empty() && url.back() == '/') url.pop_back();
-  return url;
+  return without_trailing_slashes(std::move(url));
 }
 
 PromptStyle prompt_style_of(const JsonView& v) {
@@ -42,80 +41,150 @@ int image_px_of(const JsonView& v) {
   return px;
 }
 
+ModelFallback fallback_of(const JsonView& v) {
+  const std::string f = v.str();
+  if (f != "builtin" && f != "fail") v.fail("unknown fallback \"" + f + "\" (builtin or fail)");
+  return f == "fail" ? ModelFallback::Fail : ModelFallback::Builtin;
+}
+
+std::string str_of(const JsonView& v) {
+  return v.str();
+}
+
+// Readers of a number that must lie in [lo, hi]: as it is, or truncated to an int.
+struct NumberIn {
+  double lo, hi;
+  double operator()(const JsonView& v) const { return v.number_in(lo, hi); }
+};
+struct IntIn {
+  double lo, hi;
+  int operator()(const JsonView& v) const { return int(v.number_in(lo, hi)); }
+};
+
+// The fields: each list below is the one place a setting is named; reading, writing, a
+// role's merge, the unknown-name checks and the operator-only names all walk them. The order
+// is the order of reading, so it decides which of several bad fields is reported.
+
+// Who may choose a setting: anyone, or only the server's operator (never an HTTP client).
+enum class SetBy { Anyone, Operator };
+
+// visit(name, set_by, member of ModelSettings, member of RoleOverride, reader).
+template <class Visit>
+void for_each_model_field(Visit&& visit) {
+  visit("base_url", SetBy::Operator, &ModelSettings::base_url, &RoleOverride::base_url,
+        base_url_of);
+  visit("model", SetBy::Anyone, &ModelSettings::model, &RoleOverride::model, str_of);
+  visit("api_key_env", SetBy::Operator, &ModelSettings::api_key_env, &RoleOverride::api_key_env,
+        str_of);
+  visit("temperature", SetBy::Anyone, &ModelSettings::temperature, &RoleOverride::temperature,
+        NumberIn{0, 2});
+  visit("max_tokens", SetBy::Anyone, &ModelSettings::max_tokens, &RoleOverride::max_tokens,
+        IntIn{16, 131072});
+  visit("image_px", SetBy::Anyone, &ModelSettings::image_px, &RoleOverride::image_px, image_px_of);
+  visit("prompt_style", SetBy::Anyone, &ModelSettings::prompt_style, &RoleOverride::prompt_style,
+        prompt_style_of);
+}
+
+// visit(name, member of ConnectionSettings, reader).
+template <class Visit>
+void for_each_connection_field(Visit&& visit) {
+  visit("connect_timeout_s", &ConnectionSettings::connect_timeout_s, NumberIn{0.001, 3600});
+  visit("read_timeout_s", &ConnectionSettings::read_timeout_s, NumberIn{0.001, 3600});
+  visit("write_timeout_s", &ConnectionSettings::write_timeout_s, NumberIn{0.001, 3600});
+  visit("max_retries", &ConnectionSettings::max_retries, IntIn{0, 20});
+  visit("backoff_initial_ms", &ConnectionSettings::backoff_initial_ms, NumberIn{0, 600000});
+  visit("backoff_max_ms", &ConnectionSettings::backoff_max_ms, NumberIn{0, 3600000});
+}
+
+// The backend's own fields besides "roles": visit(name, set_by, member, reader).
+template <class Visit>
+void for_each_backend_field(Visit&& visit) {
+  visit("fallback", SetBy::Anyone, &ModelBackendSettings::fallback, fallback_of);
+  visit("cache_dir", SetBy::Operator, &ModelBackendSettings::cache_dir, str_of);
+  visit("prompts_dir", SetBy::Operator, &ModelBackendSettings::prompts_dir, str_of);
+}
+
+// A field's value as JSON: enums by name; an unset optional writes nothing.
+template <class T>
+void put(Json& j, const char* name, const T& v) {
+  j[name] = v;
+}
+void put(Json& j, const char* name, PromptStyle s) {
+  j[name] = std::string(prompt_style_name(s));
+}
+void put(Json& j, const char* name, ModelFallback f) {
+  j[name] = std::string(model_fallback_name(f));
+}
+template <class T>
+void put(Json& j, const char* name, const std::optional<T>& v) {
+  if (v) put(j, name, *v);
+}
+
+std::vector<std::string> role_setting_names() {
+  std::vector<std::string> names = {"reasoner"};
+  for_each_model_field([&](const char* name, auto...) { names.push_back(name); });
+  return names;
+}
+
+std::vector<std::string> backend_setting_names() {
+  std::vector<std::string> names;
+  for_each_model_field([&](const char* name, auto...) { names.push_back(name); });
+  for_each_connection_field([&](const char* name, auto...) { names.push_back(name); });
+  for_each_backend_field([&](const char* name, auto...) { names.push_back(name); });
+  names.push_back("roles");
+  return names;
+}
+
+bool is_one_of(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 void read_model_fields(const JsonView& j, ModelSettings& m) {
-  if (auto v = j.get("base_url")) m.base_url = base_url_of(*v);
-  if (auto v = j.get("model")) m.model = v->str();
-  if (auto v = j.get("api_key_env")) m.api_key_env = v->str();
-  if (auto v = j.get("temperature")) m.temperature = v->number_in(0, 2);
-  if (auto v = j.get("max_tokens")) m.max_tokens = int(v->number_in(16, 131072));
-  if (auto v = j.get("image_px")) m.image_px = image_px_of(*v);
-  if (auto v = j.get("prompt_style")) m.prompt_style = prompt_style_of(*v);
+  for_each_model_field([&](const char* name, SetBy, auto member, auto, auto read) {
+    if (auto v = j.get(name)) m.*member = read(*v);
+  });
 }
 
 RoleOverride read_override(const JsonView& j) {
   if (!j.is_object()) j.fail("expected an object of role settings");
-  static const char* kKnown[] = {"reasoner",    "base_url",   "model",    "api_key_env",
-                                 "temperature", "max_tokens", "image_px", "prompt_style"};
+  static const std::vector<std::string> kKnown = role_setting_names();
   for (const auto& [key, _] : j.raw().items())
-    if (std::find_if(std::begin(kKnown), std::end(kKnown),
-                     [&name = key](const char* k) { return name == k; }) == std::end(kKnown))
-      j.fail("unknown role setting \"" + key +
-             "\" (reasoner, base_url, model, api_key_env, temperature, max_tokens, image_px, "
-             "prompt_style)");
+    if (!is_one_of(kKnown, key)) {
+      std::string allowed;
+      for (const std::string& name : kKnown) allowed += (allowed.empty() ? "" : ", ") + name;
+      j.fail("unknown role setting \"" + key + "\" (" + allowed + ")");
+    }
   RoleOverride o;
   if (auto v = j.get("reasoner")) o.reasoner = reasoner_of(*v);
-  if (auto v = j.get("base_url")) o.base_url = base_url_of(*v);
-  if (auto v = j.get("model")) o.model = v->str();
-  if (auto v = j.get("api_key_env")) o.api_key_env = v->str();
-  if (auto v = j.get("temperature")) o.temperature = v->number_in(0, 2);
-  if (auto v = j.get("max_tokens")) o.max_tokens = int(v->number_in(16, 131072));
-  if (auto v = j.get("image_px")) o.image_px = image_px_of(*v);
-  if (auto v = j.get("prompt_style")) o.prompt_style = prompt_style_of(*v);
+  for_each_model_field([&](const char* name, SetBy, auto, auto member, auto read) {
+    if (auto v = j.get(name)) o.*member = read(*v);
+  });
   return o;
 }
 
 Json override_to_json(const RoleOverride& o) {
   Json j = Json::object();
   if (o.reasoner) j["reasoner"] = *o.reasoner;
-  if (o.base_url) j["base_url"] = *o.base_url;
-  if (o.model) j["model"] = *o.model;
-  if (o.api_key_env) j["api_key_env"] = *o.api_key_env;
-  if (o.temperature) j["temperature"] = *o.temperature;
-  if (o.max_tokens) j["max_tokens"] = *o.max_tokens;
-  if (o.image_px) j["image_px"] = *o.image_px;
-  if (o.prompt_style) j["prompt_style"] = std::string(prompt_style_name(*o.prompt_style));
+  for_each_model_field(
+      [&](const char* name, SetBy, auto, auto member, auto) { put(j, name, o.*member); });
   return j;
 }
 
 void read_backend_fields(const JsonView& j, ModelBackendSettings& s, bool allow_reasoner) {
   if (!j.is_object()) j.fail("expected an object");
-  static const char* kKnown[] = {
-      "base_url",       "model",           "api_key_env",  "temperature",
-      "max_tokens",     "image_px",        "prompt_style", "connect_timeout_s",
-      "read_timeout_s", "write_timeout_s", "max_retries",  "backoff_initial_ms",
-      "backoff_max_ms", "fallback",        "cache_dir",    "prompts_dir",
-      "roles"};
+  static const std::vector<std::string> kKnown = backend_setting_names();
   for (const auto& [key, _] : j.raw().items()) {
     if (allow_reasoner && key == "reasoner") continue;
-    if (std::find_if(std::begin(kKnown), std::end(kKnown),
-                     [&name = key](const char* k) { return name == k; }) == std::end(kKnown))
+    if (!is_one_of(kKnown, key))
       j.fail("unknown setting \"" + key + "\" (see docs/model_backends.md for the fields)");
   }
   read_model_fields(j, s.model);
-  ConnectionSettings& c = s.connection;
-  if (auto v = j.get("connect_timeout_s")) c.connect_timeout_s = v->number_in(0.001, 3600);
-  if (auto v = j.get("read_timeout_s")) c.read_timeout_s = v->number_in(0.001, 3600);
-  if (auto v = j.get("write_timeout_s")) c.write_timeout_s = v->number_in(0.001, 3600);
-  if (auto v = j.get("max_retries")) c.max_retries = int(v->number_in(0, 20));
-  if (auto v = j.get("backoff_initial_ms")) c.backoff_initial_ms = v->number_in(0, 600000);
-  if (auto v = j.get("backoff_max_ms")) c.backoff_max_ms = v->number_in(0, 3600000);
-  if (auto v = j.get("fallback")) {
-    const std::string f = v->str();
-    if (f != "builtin" && f != "fail") v->fail("unknown fallback \"" + f + "\" (builtin or fail)");
-    s.fallback = f == "fail" ? ModelFallback::Fail : ModelFallback::Builtin;
-  }
-  if (auto v = j.get("cache_dir")) s.cache_dir = v->str();
-  if (auto v = j.get("prompts_dir")) s.prompts_dir = v->str();
+  for_each_connection_field([&](const char* name, auto member, auto read) {
+    if (auto v = j.get(name)) s.connection.*member = read(*v);
+  });
+  for_each_backend_field([&](const char* name, SetBy, auto member, auto read) {
+    if (auto v = j.get(name)) s.*member = read(*v);
+  });
   if (auto roles = j.get("roles")) {
     if (!roles->is_object()) roles->fail("expected an object keyed by role");
     for (const auto& [role, _] : roles->raw().items()) {
@@ -127,6 +196,33 @@ void read_backend_fields(const JsonView& j, ModelBackendSettings& s, bool allow_
 }
 
 }  // namespace
+
+std::string without_trailing_slashes(std::string url) {
+  while (!url.empty() && url.back() == '/') url.pop_back();
+  return url;
+}
+
+const std::vector<std::string>& operator_only_role_settings() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for_each_model_field([&](const char* name, SetBy by, auto...) {
+      if (by == SetBy::Operator) n.push_back(name);
+    });
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& operator_only_settings() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = operator_only_role_settings();
+    for_each_backend_field([&](const char* name, SetBy by, auto...) {
+      if (by == SetBy::Operator) n.push_back(name);
+    });
+    return n;
+  }();
+  return names;
+}
 
 bool is_reasoner_role(std::string_view role) {
   return std::find(kReasonerRoles.begin(), kReasonerRoles.end(), role) != kReasonerRoles.end();
@@ -147,13 +243,9 @@ RoleChoice resolve_role(const ModelBackendSettings& s, std::string_view default_
   if (it == s.roles.end()) return c;
   const RoleOverride& o = it->second;
   if (o.reasoner) c.reasoner = *o.reasoner;
-  if (o.base_url) c.model.base_url = *o.base_url;
-  if (o.model) c.model.model = *o.model;
-  if (o.api_key_env) c.model.api_key_env = *o.api_key_env;
-  if (o.temperature) c.model.temperature = *o.temperature;
-  if (o.max_tokens) c.model.max_tokens = *o.max_tokens;
-  if (o.image_px) c.model.image_px = *o.image_px;
-  if (o.prompt_style) c.model.prompt_style = *o.prompt_style;
+  for_each_model_field([&](const char*, SetBy, auto member, auto override_member, auto) {
+    if (o.*override_member) c.model.*member = *(o.*override_member);
+  });
   return c;
 }
 
@@ -188,24 +280,13 @@ Status validate(const ModelBackendSettings& s, std::string_view default_reasoner
 }
 
 Json model_backend_to_json(const ModelBackendSettings& s) {
-  const ModelSettings& m = s.model;
-  const ConnectionSettings& c = s.connection;
-  Json j = {{"base_url", m.base_url},
-            {"model", m.model},
-            {"api_key_env", m.api_key_env},
-            {"temperature", m.temperature},
-            {"max_tokens", m.max_tokens},
-            {"image_px", m.image_px},
-            {"prompt_style", std::string(prompt_style_name(m.prompt_style))},
-            {"connect_timeout_s", c.connect_timeout_s},
-            {"read_timeout_s", c.read_timeout_s},
-            {"write_timeout_s", c.write_timeout_s},
-            {"max_retries", c.max_retries},
-            {"backoff_initial_ms", c.backoff_initial_ms},
-            {"backoff_max_ms", c.backoff_max_ms},
-            {"fallback", std::string(model_fallback_name(s.fallback))},
-            {"prompts_dir", s.prompts_dir}};
-  if (s.cache_dir) j["cache_dir"] = *s.cache_dir;
+  Json j = Json::object();
+  for_each_model_field(
+      [&](const char* name, SetBy, auto member, auto, auto) { put(j, name, s.model.*member); });
+  for_each_connection_field(
+      [&](const char* name, auto member, auto) { put(j, name, s.connection.*member); });
+  for_each_backend_field(
+      [&](const char* name, SetBy, auto member, auto) { put(j, name, s.*member); });
   Json roles = Json::object();
   for (const auto& [role, o] : s.roles) roles[role] = override_to_json(o);
   j["roles"] = roles;

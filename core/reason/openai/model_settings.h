@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/common/json_view.h"
 #include "core/common/result.h"
@@ -110,5 +111,13 @@ Result<ModelBackendSettings> model_backend_from_json(const JsonView& j,
 // default for every role), applied over the given values.
 Status apply_reasoner_config(const JsonView& j, std::string& reasoner,
                              ModelBackendSettings& backend);
+
+// The JSON names only the server's operator may set, never an HTTP client (the endpoint,
+// its key variable, the folders a backend reads or writes): at the top level, in a role.
+const std::vector<std::string>& operator_only_settings();
+const std::vector<std::string>& operator_only_role_settings();
+
+// `url` without its trailing slashes, as base_url is kept ("http://host/v1/" -> ".../v1").
+std::string without_trailing_slashes(std::string url);
 
 }  // namespace cogddn::core

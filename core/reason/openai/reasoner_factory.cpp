@@ -11,6 +11,23 @@
 
 namespace cogddn::core {
 
+Result<ModelBackendShared> open_model_backend(const ModelBackendSettings& s) {
+  auto prompts = shared_prompt_set(s.prompts_dir);
+  if (!prompts) return prompts.error();
+  std::shared_ptr<ResponseCache> cache;
+  if (s.cache_dir && !s.cache_dir->empty()) {
+    auto c = shared_response_cache(*s.cache_dir);
+    if (!c) return c.error();
+    cache = *c;
+  }
+  return ModelBackendShared{*prompts, cache, s.connection};
+}
+
+Result<std::shared_ptr<Endpoint>> make_endpoint(const ModelSettings& model,
+                                                const ModelBackendShared& shared) {
+  return Endpoint::create({model.base_url, model.api_key_env, shared.connection, shared.cache});
+}
+
 Result<std::shared_ptr<Reasoner>> make_reasoner(const std::string& default_reasoner,
                                                 const ModelBackendSettings& s,
                                                 std::shared_ptr<Reasoner> builtin) {
@@ -21,14 +38,8 @@ Result<std::shared_ptr<Reasoner>> make_reasoner(const std::string& default_reaso
   }
   if (!builtin && s.fallback == ModelFallback::Builtin)
     return Error{"fallback", "the builtin fallback needs the builtin reasoner"};
-  auto prompts = shared_prompt_set(s.prompts_dir);
-  if (!prompts) return prompts.error();
-  std::shared_ptr<ResponseCache> cache;
-  if (s.cache_dir && !s.cache_dir->empty()) {
-    auto c = shared_response_cache(*s.cache_dir);
-    if (!c) return c.error();
-    cache = *c;
-  }
+  auto shared = open_model_backend(s);
+  if (!shared) return shared.error();
   std::map<std::string, std::shared_ptr<Endpoint>> endpoints;  // by URL and key variable
   std::map<std::string, std::shared_ptr<Reasoner>> by_role;
   for (std::string_view role : kReasonerRoles) {
@@ -41,14 +52,14 @@ Result<std::shared_ptr<Reasoner>> make_reasoner(const std::string& default_reaso
     const std::string key = c.model.base_url + "\n" + c.model.api_key_env;
     std::shared_ptr<Endpoint>& endpoint = endpoints[key];
     if (!endpoint) {
-      auto e = Endpoint::create({c.model.base_url, c.model.api_key_env, s.connection, cache});
+      auto e = make_endpoint(c.model, *shared);
       if (!e)
         return e.error().within(s.roles.count(std::string(role)) ? "roles." + std::string(role)
                                                                  : "");
       endpoint = *e;
     }
     by_role[std::string(role)] =
-        std::make_shared<OpenAiReasoner>(c.model, endpoint, *prompts, s.fallback, builtin);
+        std::make_shared<OpenAiReasoner>(c.model, endpoint, shared->prompts, s.fallback, builtin);
   }
   auto router = std::make_shared<RoleRouter>(
       RoleRoutes{by_role["match"], by_role["explore"], by_role["exploit"], by_role["reflect"]});

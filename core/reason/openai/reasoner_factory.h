@@ -8,10 +8,29 @@
 #include <string>
 
 #include "core/common/result.h"
+#include "core/reason/openai/endpoint.h"
 #include "core/reason/openai/model_settings.h"
+#include "core/reason/openai/prompts.h"
+#include "core/reason/openai/response_cache.h"
 #include "core/reason/reasoner.h"
 
 namespace cogddn::core {
+
+// What every model of one backend shares: the prompt templates, the response cache (null
+// when off) and the connection settings. The reasoners and the expert annotator start here.
+struct ModelBackendShared {
+  std::shared_ptr<const PromptSet> prompts;
+  std::shared_ptr<ResponseCache> cache;
+  ConnectionSettings connection;
+};
+
+// Opens the backend's prompt templates, then its cache when cache_dir is set and not "" (both
+// once per process). Errors: unreadable templates, a cache directory that cannot be created.
+Result<ModelBackendShared> open_model_backend(const ModelBackendSettings& settings);
+// An endpoint at `model`'s URL with its key variable, the shared connection and cache; the
+// errors are Endpoint::create's.
+Result<std::shared_ptr<Endpoint>> make_endpoint(const ModelSettings& model,
+                                                const ModelBackendShared& shared);
 
 // `default_reasoner` is --reasoner ("builtin" or "openai"); `builtin` answers the builtin
 // roles and the fallback. Errors: a bad setting, an unset key variable (named, never its

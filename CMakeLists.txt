@@ -9,12 +9,23 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 
+# Line tables only (-g1): backtraces and profiles keep file:line; the build is about a third
+# faster than with full debug information.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+
 option(COGDDN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COGDDN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Warnings are errors in the project's own code only; third-party headers come in as SYSTEM.
 add_library(cogddn_warnings INTERFACE)
 target_compile_options(cogddn_warnings INTERFACE -Wall -Wextra -Werror)
+
+# nlohmann/json and the standard headers nearly every file includes, parsed once per target:
+# most of a file's compile time was spent in them.
+function(cogddn_precompile target)
+  target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp> <algorithm> <functional> <map>
+                            <memory> <optional> <string> <vector>)
+endfunction()
 
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -25,6 +36,7 @@ find_package(Threads REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(meshoptimizer REQUIRED)
+find_package(tinyobjloader REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)

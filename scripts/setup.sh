@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages CogDDN Studio needs. Idempotent: a no-op when all are present.
+#   setup.sh          everything: the programs, the studio, the test suite and its browser
+#   setup.sh --main   only what the headless `cogddn` program needs (the main job's first start)
 set -euo pipefail
 
-packages=(
+main_packages=(
   build-essential cmake pkg-config ninja-build
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
+  libosmesa6-dev libgl-dev
   libopencv-dev libeigen3-dev
   libcpp-httplib-dev nlohmann-json3-dev libsqlite3-dev
-  libmeshoptimizer-dev wordnet-dev wordnet-base sweethome3d-furniture
+  libmeshoptimizer-dev libtinyobjloader-dev wordnet-dev wordnet-base sweethome3d-furniture
   libzip-dev zlib1g-dev libcli11-dev libspdlog-dev libfmt-dev
-  xvfb xauth chromium nodejs
 )
+# The desktop studio, the test suite (GoogleTest, Google Benchmark, the browser test, the
+# studio's screenshot test) and the formatting check.
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libimgui-dev libglfw3-dev
+  xvfb xauth chromium nodejs clang-format-14
+)
+
+only_main=0
+[ "${1:-}" = "--main" ] && only_main=1
+packages=("${main_packages[@]}")
+[ "$only_main" -eq 0 ] && packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
@@ -19,7 +31,7 @@ for p in "${packages[@]}"; do
 done
 
 # npm may come from outside Debian (it does on the CI image); only ask apt when it is absent.
-command -v npm >/dev/null 2>&1 || missing+=(npm)
+[ "$only_main" -eq 0 ] && { command -v npm >/dev/null 2>&1 || missing+=(npm); }
 
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
@@ -28,6 +40,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+[ "$only_main" -eq 1 ] && exit 0
 
 # Browser tests drive Debian's chromium through playwright-core (never a downloaded browser).
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

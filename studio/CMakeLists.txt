@@ -21,6 +21,7 @@ set_target_properties(cogddn_imgui PROPERTIES
 file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER studio_sources EXCLUDE REGEX "/studio/(app|main)\\.cpp$")
 add_library(cogddn_studio_lib STATIC ${studio_sources})
+cogddn_precompile(cogddn_studio_lib)
 target_include_directories(cogddn_studio_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogddn_studio_lib
   PUBLIC cogddn_sim_glfw cogddn_sim cogddn_core cogddn_imgui
@@ -28,6 +29,5 @@ target_link_libraries(cogddn_studio_lib
 
 add_executable(cogddn-studio
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/app.cpp
-  ${PROJECT_SOURCE_DIR}/cli/agent_flags.cpp)
-target_link_libraries(cogddn-studio PRIVATE cogddn_studio_lib CLI11::CLI11 cogddn_warnings)
+  ${CMAKE_CURRENT_SOURCE_DIR}/app.cpp)
+target_link_libraries(cogddn-studio PRIVATE cogddn_studio_lib cogddn_agent_flags CLI11::CLI11 cogddn_warnings)

@@ -34,9 +34,10 @@ std::shared_ptr<sim::RunFactory> factory() {
 const core::InstructionSet& instructions() {
   static const core::InstructionSet set = [] {
     const std::string ddn = std::string(COGDDN_SHARED_DATA_DIR) + "/ddn/instruction_val_check.json";
-    auto s = std::filesystem::exists(ddn) ? core::InstructionSet::load(ddn, core::CategoryTable::builtin())
-                                          : core::InstructionSet::load(core::assets_dir() + "/demands.json:unseen",
-                                                                       core::CategoryTable::builtin());
+    auto s = std::filesystem::exists(ddn)
+                 ? core::InstructionSet::load(ddn, core::CategoryTable::builtin())
+                 : core::InstructionSet::load(core::assets_dir() + "/demands.json:unseen",
+                                              core::CategoryTable::builtin());
     if (!s) std::abort();
     return *s;
   }();
@@ -45,7 +46,8 @@ const core::InstructionSet& instructions() {
 
 const std::string& train_spec() {
   static const std::string spec = [] {
-    const std::string ddn = std::string(COGDDN_SHARED_DATA_DIR) + "/ddn/instruction_train_check.json";
+    const std::string ddn =
+        std::string(COGDDN_SHARED_DATA_DIR) + "/ddn/instruction_train_check.json";
     return std::filesystem::exists(ddn) ? ddn : std::string();
   }();
   return spec;
@@ -62,13 +64,15 @@ std::optional<sim::RunRequest> draw_episode(uint64_t seed, sim::World& world) {
   for (const auto& c : core::CategoryTable::builtin().all()) names.push_back(c.name);
   std::vector<std::string> present;
   for (const auto& g : world.oracle->objects_of(names))
-    if (std::find(present.begin(), present.end(), g.category) == present.end()) present.push_back(g.category);
+    if (std::find(present.begin(), present.end(), g.category) == present.end())
+      present.push_back(g.category);
   std::sort(present.begin(), present.end());
   for (int attempt = 0; attempt < 20; ++attempt) {
     const std::string category = present[rng.below(present.size())];
     std::vector<const core::Instruction*> fits;
     for (const auto& i : instructions().items())
-      if (std::find(i.categories.begin(), i.categories.end(), category) != i.categories.end()) fits.push_back(&i);
+      if (std::find(i.categories.begin(), i.categories.end(), category) != i.categories.end())
+        fits.push_back(&i);
     if (fits.empty()) continue;
     const core::Instruction& ins = *fits[rng.below(fits.size())];
     sim::StartPoseSpec ss;
@@ -121,8 +125,8 @@ void BM_Episodes(benchmark::State& state) {
       if (!req) continue;
       auto prepared = factory()->prepare_in(world, *req, sim::KbBinding::none());
       if (!prepared) continue;
-      const auto out = core::run_episode(*prepared->parts.env, *prepared->parts.agent, *world.oracle,
-                                         prepared->parts.spec, uint64_t(i));
+      const auto out = core::run_episode(*prepared->parts.env, *prepared->parts.agent,
+                                         *world.oracle, prepared->parts.spec, uint64_t(i));
       nsr += out.score.navigation_success;
       ssr += out.score.selection_success;
       spl += out.score.spl;

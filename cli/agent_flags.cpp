@@ -6,35 +6,46 @@ namespace cogddn::cli {
 
 std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
   auto f = std::make_shared<AgentFlags>();
-  cmd.add_option("--agent", f->agent, "cogddn, random (DDN's baseline) or oracle (shortest path, the ceiling)")
+  cmd.add_option("--agent", f->agent,
+                 "cogddn, random (DDN's baseline) or oracle (shortest path, the ceiling)")
       ->check(CLI::IsMember({"cogddn", "random", "oracle"}));
-  cmd.add_option("--reasoner", f->reasoner,
-                 "builtin (default): a geometric reasoner with a learned demand matcher (not a neural VLM); "
-                 "openai: an OpenAI-compatible vision-language endpoint (vLLM, llama.cpp, Ollama, hosted)")
+  cmd.add_option(
+         "--reasoner", f->reasoner,
+         "builtin (default): a geometric reasoner with a learned demand matcher (not a neural "
+         "VLM); "
+         "openai: an OpenAI-compatible vision-language endpoint (vLLM, llama.cpp, Ollama, hosted)")
       ->check(CLI::IsMember({"builtin", "openai"}));
-  cmd.add_option("--base-url", f->base_url, "The endpoint up to /v1, e.g. http://127.0.0.1:8000/v1 (vLLM)");
+  cmd.add_option("--base-url", f->base_url,
+                 "The endpoint up to /v1, e.g. http://127.0.0.1:8000/v1 (vLLM)");
   cmd.add_option("--model", f->model, "The model name the endpoint serves");
-  cmd.add_option("--api-key-env", f->api_key_env, "The environment variable holding the API key (never the key)");
-  cmd.add_option("--reasoner-config", f->reasoner_config,
-                 "JSON file: endpoint settings and a per-role map to mix models (docs/model_backends.md)");
-  cmd.add_option("--model-cache", f->model_cache,
-                 "Directory of cached model replies, or off (default: on for eval, off for run and serve)");
+  cmd.add_option("--api-key-env", f->api_key_env,
+                 "The environment variable holding the API key (never the key)");
+  cmd.add_option(
+      "--reasoner-config", f->reasoner_config,
+      "JSON file: endpoint settings and a per-role map to mix models (docs/model_backends.md)");
+  cmd.add_option(
+      "--model-cache", f->model_cache,
+      "Directory of cached model replies, or off (default: on for eval, off for run and serve)");
   cmd.add_option("--model-fallback", f->model_fallback,
-                 "When a model fails after its retries: builtin answers that step, or fail ends the episode")
+                 "When a model fails after its retries: builtin answers that step, or fail ends "
+                 "the episode")
       ->check(CLI::IsMember({"builtin", "fail"}));
   cmd.add_option("--perception", f->perception, "oracle boxes, or noisy (DESIGN.md's error model)")
       ->check(CLI::IsMember({"oracle", "noisy"}));
-  cmd.add_option("--memory", f->memory, "short: recent actions only (the paper); map: plus a map of explored space")
+  cmd.add_option("--memory", f->memory,
+                 "short: recent actions only (the paper); map: plus a map of explored space")
       ->check(CLI::IsMember({"short", "map"}));
   cmd.add_option("--kb-use", f->kb_use, "which processes retrieve experiences at decision time")
       ->check(CLI::IsMember({"exploit", "all", "none"}));
   cmd.add_flag("--no-reflection", f->no_reflection, "switch off the analytic process (System II)");
-  cmd.add_flag("--exploit-sequences", f->exploit_sequences, "exploit emits action sequences (an ablation)");
+  cmd.add_flag("--exploit-sequences", f->exploit_sequences,
+               "exploit emits action sequences (an ablation)");
   cmd.add_option("--matcher", f->matcher, "learned, or oracle (the episode's true categories)")
       ->check(CLI::IsMember({"learned", "oracle"}));
-  cmd.add_option("--train-instructions", f->train_instructions,
-                 "what the matcher learns from (DDN format or demands.json:seen); default: eval's seen "
-                 "instructions, else assets/demands.json:seen");
+  cmd.add_option(
+      "--train-instructions", f->train_instructions,
+      "what the matcher learns from (DDN format or demands.json:seen); default: eval's seen "
+      "instructions, else assets/demands.json:seen");
   return f;
 }
 
@@ -44,7 +55,8 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   if (!f.reasoner_config.empty()) {
     auto j = core::read_json_file(f.reasoner_config);
     if (!j) throw CommandError{"--reasoner-config: " + j.error().message()};
-    if (auto st = core::apply_reasoner_config(core::JsonView(*j, ""), c.reasoner, c.model_backend); !st)
+    if (auto st = core::apply_reasoner_config(core::JsonView(*j, ""), c.reasoner, c.model_backend);
+        !st)
       throw CommandError{"--reasoner-config: " + st.error().within(f.reasoner_config).message()};
   }
   if (!f.reasoner.empty()) c.reasoner = f.reasoner;
@@ -52,11 +64,14 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   if (!f.base_url.empty()) m.base_url = core::without_trailing_slashes(f.base_url);
   if (!f.model.empty()) m.model = f.model;
   if (!f.api_key_env.empty()) m.api_key_env = f.api_key_env;
-  if (!f.model_cache.empty()) c.model_backend.cache_dir = f.model_cache == "off" ? "" : f.model_cache;
+  if (!f.model_cache.empty())
+    c.model_backend.cache_dir = f.model_cache == "off" ? "" : f.model_cache;
   if (!f.model_fallback.empty())
-    c.model_backend.fallback = f.model_fallback == "fail" ? core::ModelFallback::Fail : core::ModelFallback::Builtin;
+    c.model_backend.fallback =
+        f.model_fallback == "fail" ? core::ModelFallback::Fail : core::ModelFallback::Builtin;
   if (f.agent == "cogddn")
-    if (auto ok = core::validate(c.model_backend, c.reasoner); !ok) throw CommandError{ok.error().message()};
+    if (auto ok = core::validate(c.model_backend, c.reasoner); !ok)
+      throw CommandError{ok.error().message()};
   auto mode = core::parse_perception_mode(f.perception);
   if (!mode) throw CommandError{"--perception: " + mode.error().what};
   c.perception.mode = *mode;

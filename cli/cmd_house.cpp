@@ -39,10 +39,10 @@ void print_info(const sim::House& house) {
                 reach[i].reachable ? "reachable" : "NOT reachable");
   }
   const int main_region = occ.largest_region();
-  std::printf("  free floor %.1f m2 in %d region(s), main region %.1f m2\n", occ.free_area_m2(),
-              occ.region_count(),
-              main_region < 0 ? 0.0
-                              : occ.region_size_cells(main_region) * occ.cell_m() * occ.cell_m());
+  std::printf(
+      "  free floor %.1f m2 in %d region(s), main region %.1f m2\n", occ.free_area_m2(),
+      occ.region_count(),
+      main_region < 0 ? 0.0 : occ.region_size_cells(main_region) * occ.cell_m() * occ.cell_m());
   std::printf("  every room reaches every other: %s\n",
               sim::all_rooms_connected(reach) ? "yes" : "no");
   std::map<std::string, int> counts;

@@ -98,8 +98,7 @@ void run_stats(const StatsOptions& o) {
     objects += double(house->objects.size());
     categories += double(category_count(*house));
   }
-  const double ms =
-      core::ms_since(t0);
+  const double ms = core::ms_since(t0);
   const double n = double(seeds.size());
   std::printf(
       "%zu houses (seeds %s, %s), %.1f ms each: mean %.2f rooms, %.1f m2, %.1f objects, "

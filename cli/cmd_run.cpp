@@ -56,12 +56,14 @@ std::string actions_text(const std::vector<core::Action>& a) {
 }
 
 void print_step(const core::StepRecord& r) {
-  std::printf("\nstep %d  [%s]  %s\n", r.step, core::step_process_name(r.process), core::to_string(r.pose).c_str());
+  std::printf("\nstep %d  [%s]  %s\n", r.step, core::step_process_name(r.process),
+              core::to_string(r.pose).c_str());
   std::string seen;
   for (const core::Detection& d : r.detections) {
     if (!seen.empty()) seen += ", ";
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s %.1fm %+.0fdeg", d.category.c_str(), d.distance_m, d.bearing_deg);
+    std::snprintf(buf, sizeof buf, "%s %.1fm %+.0fdeg", d.category.c_str(), d.distance_m,
+                  d.bearing_deg);
     seen += buf;
   }
   if (!seen.empty()) std::printf("  sees     %s\n", seen.c_str());
@@ -73,10 +75,12 @@ void print_step(const core::StepRecord& r) {
     std::printf("  match    %s\n", r.match_explanation.c_str());
   }
   if (r.hindrance)
-    std::printf("  HINDRANCE %s: %s\n", core::hindrance_name(r.hindrance->kind), r.hindrance->detail.c_str());
+    std::printf("  HINDRANCE %s: %s\n", core::hindrance_name(r.hindrance->kind),
+                r.hindrance->detail.c_str());
   for (const core::Exchange& e : r.thought.exchanges)
     if (!e.error.empty())
-      std::printf("  !  %s %s%s: %s\n", e.role.c_str(), e.model.c_str(), e.fallback ? " (fallback)" : "", e.error.c_str());
+      std::printf("  !  %s %s%s: %s\n", e.role.c_str(), e.model.c_str(),
+                  e.fallback ? " (fallback)" : "", e.error.c_str());
   if (!r.thought.description.empty()) std::printf("  D  %s\n", r.thought.description.c_str());
   if (!r.thought.reasoning.empty()) std::printf("  R  %s\n", r.thought.reasoning.c_str());
   std::printf("  S  %s", actions_text(r.thought.decision).c_str());
@@ -137,10 +141,12 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
 
   std::string goals;
   for (const std::string& g : spec.goal_categories) goals += (goals.empty() ? "" : ", ") + g;
-  std::printf("house %s, demand \"%s\"\n  goals (for scoring only; the agent never sees them): %s%s\n  start %s, agent %s\n",
-              spec.house.c_str(), spec.demand.c_str(), goals.c_str(),
-              prepared->goals_inferred ? " (inferred by the matcher)" : "", core::to_string(spec.start).c_str(),
-              core::agent_config_to_json(req.agent).dump().c_str());
+  std::printf(
+      "house %s, demand \"%s\"\n  goals (for scoring only; the agent never sees them): %s%s\n  "
+      "start %s, agent %s\n",
+      spec.house.c_str(), spec.demand.c_str(), goals.c_str(),
+      prepared->goals_inferred ? " (inferred by the matcher)" : "",
+      core::to_string(spec.start).c_str(), core::agent_config_to_json(req.agent).dump().c_str());
   if (auto st = rec.start(sim::run_header(spec, prepared->goals_inferred, req.agent)); !st)
     throw CommandError{st.error().message()};
 
@@ -152,7 +158,8 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
     if (!o.quiet) print_step(r);
     return write_error.empty();
   };
-  const core::EpisodeOutcome out = core::run_episode(*env, *agent, *prepared->world.oracle, spec, req.seed, on_step);
+  const core::EpisodeOutcome out =
+      core::run_episode(*env, *agent, *prepared->world.oracle, spec, req.seed, on_step);
   if (!write_error.empty()) throw CommandError{write_error};
   if (kb.sink && !out.experiences.empty()) kb.sink(out.experiences);
   if (!kb_error.empty()) throw CommandError{kb_error};
@@ -169,13 +176,16 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
                                 {"kb_written", out.experiences.size()},
                                 {"wall_ms", out.wall_ms},
                                 {"usage", core::usage_to_json(core::sum_usage(out))}}}};
-  if (auto st = rec.finish(spec.goal_categories, outcome); !st) throw CommandError{st.error().message()};
+  if (auto st = rec.finish(spec.goal_categories, outcome); !st)
+    throw CommandError{st.error().message()};
   std::printf("\n%s after %d steps: NSR %d, SSR %d, SPL %.3f (path %.2f m, shortest %.2f m)%s%s\n",
-              out.score.navigation_success ? "SUCCESS" : "FAILED", out.steps, int(out.score.navigation_success),
-              int(out.score.selection_success), out.score.spl, out.end.path_length_m, out.end.shortest_length_m,
+              out.score.navigation_success ? "SUCCESS" : "FAILED", out.steps,
+              int(out.score.navigation_success), int(out.score.selection_success), out.score.spl,
+              out.end.path_length_m, out.end.shortest_length_m,
               out.failure == core::FailureReason::None ? "" : ", ",
               core::failure_reason_name(out.failure));
-  if (const core::UsageTotals u = core::sum_usage(out); !u.empty()) std::printf("%s\n", core::usage_text(u).c_str());
+  if (const core::UsageTotals u = core::sum_usage(out); !u.empty())
+    std::printf("%s\n", core::usage_text(u).c_str());
   std::printf("run directory: %s (trace.jsonl, frames/, topdown.png)\n", dir.c_str());
 }
 
@@ -185,16 +195,21 @@ void add_run_commands(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run one episode and print its chain of thought");
   run->add_option("--seed", o->seed, "Generate the house from this seed (gen:N)");
-  run->add_option("--house", o->house, "House reference: gen:N, a ProcTHOR .json, or houses.jsonl.gz#i");
-  run->add_option("--demand", o->demand, "The need in plain words, e.g. \"I am thirsty\"")->required();
-  run->add_option("--goals", o->goals, "Goal categories for scoring (default: from the demand sets, else inferred)");
-  run->add_option("--start", o->start, "Start pose x,z[,yaw,horizon] (default: the house's start pose)");
+  run->add_option("--house", o->house,
+                  "House reference: gen:N, a ProcTHOR .json, or houses.jsonl.gz#i");
+  run->add_option("--demand", o->demand, "The need in plain words, e.g. \"I am thirsty\"")
+      ->required();
+  run->add_option("--goals", o->goals,
+                  "Goal categories for scoring (default: from the demand sets, else inferred)");
+  run->add_option("--start", o->start,
+                  "Start pose x,z[,yaw,horizon] (default: the house's start pose)");
   run->add_option("--max-steps", o->max_steps, "Step limit")->check(CLI::Range(1, 10000));
   run->add_option("--out", o->out, "Run directory (default: a fresh folder under runs/)");
   run->add_option("--kb", o->kb, "Knowledge base (SQLite) to consult and to store reflections in");
   run->add_option("--asset-db", o->asset_db, "ProcTHOR asset-database.json for ProcTHOR houses");
   run->add_flag("--quiet", o->quiet, "Print only the outcome");
-  run->add_flag("--primitives", o->primitives, "Draw objects as primitives (skip the furniture meshes)");
+  run->add_flag("--primitives", o->primitives,
+                "Draw objects as primitives (skip the furniture meshes)");
   auto flags = add_agent_flags(*run);
   run->callback([o, flags] { run_command(*o, *flags); });
 }

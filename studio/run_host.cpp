@@ -91,17 +91,17 @@ RunHost::~RunHost() {
 bool RunHost::load(const RunSetup& setup) {
   if (loading_.valid()) return false;
   error_.clear();
-  loading_ = std::async(
-      std::launch::async,
-      [spec = spec_, retriever = retriever_, log = experiences_, setup,
-       old = std::move(run_)]() mutable -> LoadResult {
-        old.reset();  // the previous session and its GL context end on this thread
-        try {
-          return build_run(spec, retriever, log, setup);
-        } catch (const std::exception& e) {
-          return core::Error{"run", std::string("could not be built: ") + e.what()};
-        }
-      });
+  loading_ =
+      std::async(std::launch::async,
+                 [spec = spec_, retriever = retriever_, log = experiences_, setup,
+                  old = std::move(run_)]() mutable -> LoadResult {
+                   old.reset();  // the previous session and its GL context end on this thread
+                   try {
+                     return build_run(spec, retriever, log, setup);
+                   } catch (const std::exception& e) {
+                     return core::Error{"run", std::string("could not be built: ") + e.what()};
+                   }
+                 });
   return true;
 }
 

@@ -178,7 +178,8 @@ Answer create_run(ServerContext& ctx, const Call& call) {
 
   // An interactive run reads the live store: a KB edit shows in its next decision.
   sim::KbBinding kb = sim::KbBinding::live(ctx.kb, ctx.retriever, [](const auto& ids) {
-    if (!ids) std::fprintf(stderr, "cogddn serve: knowledge base: %s\n", ids.error().message().c_str());
+    if (!ids)
+      std::fprintf(stderr, "cogddn serve: knowledge base: %s\n", ids.error().message().c_str());
   });
   if (RunLog* log_ptr = log.get(); log_ptr && kb.sink)
     kb.sink = [log_ptr, store_entries = std::move(kb.sink)](std::vector<core::KbEntry> entries) {

@@ -22,7 +22,8 @@ class RunLog {
  public:
   // Creates the first episode's directory under `root` (the server's runs folder) for a run
   // in `house`.
-  static core::Result<std::unique_ptr<RunLog>> open(const std::string& root, const std::string& slug,
+  static core::Result<std::unique_ptr<RunLog>> open(const std::string& root,
+                                                    const std::string& slug,
                                                     std::shared_ptr<const sim::House> house);
 
   // run.json of this and later episodes' directories.

@@ -6,12 +6,18 @@ namespace cogddn::core {
 
 std::string_view action_name(Action a) {
   switch (a) {
-    case Action::MoveAhead: return "MoveAhead";
-    case Action::RotateLeft: return "RotateLeft";
-    case Action::RotateRight: return "RotateRight";
-    case Action::LookUp: return "LookUp";
-    case Action::LookDown: return "LookDown";
-    case Action::Done: return "Done";
+    case Action::MoveAhead:
+      return "MoveAhead";
+    case Action::RotateLeft:
+      return "RotateLeft";
+    case Action::RotateRight:
+      return "RotateRight";
+    case Action::LookUp:
+      return "LookUp";
+    case Action::LookDown:
+      return "LookDown";
+    case Action::Done:
+      return "Done";
   }
   return "?";
 }

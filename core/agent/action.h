@@ -10,9 +10,9 @@ namespace cogddn::core {
 
 enum class Action { MoveAhead, RotateLeft, RotateRight, LookUp, LookDown, Done };
 
-inline constexpr std::array<Action, 6> kAllActions = {Action::MoveAhead,  Action::RotateLeft,
+inline constexpr std::array<Action, 6> kAllActions = {Action::MoveAhead,   Action::RotateLeft,
                                                       Action::RotateRight, Action::LookUp,
-                                                      Action::LookDown,   Action::Done};
+                                                      Action::LookDown,    Action::Done};
 
 // The name used in traces, prompts and the HTTP API ("MoveAhead").
 std::string_view action_name(Action a);

@@ -16,7 +16,9 @@ struct Pose {
 };
 
 // Yaw wrapped into [0, 360).
-inline int wrap_yaw(int deg) { return ((deg % 360) + 360) % 360; }
+inline int wrap_yaw(int deg) {
+  return ((deg % 360) + 360) % 360;
+}
 
 // "x=1.25 z=3.00 yaw=90 horizon=30", for traces and messages.
 std::string to_string(const Pose& p);

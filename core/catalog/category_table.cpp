@@ -55,7 +55,8 @@ Category read_category(const JsonView& c, int index) {
   cat.min_size_m = read_size(size["min"]);
   cat.max_size_m = read_size(size["max"]);
   if (auto variants = c.get("variants_m"))
-    for (size_t i = 0; i < variants->size(); ++i) cat.variants_m.push_back(read_size(variants->at(i)));
+    for (size_t i = 0; i < variants->size(); ++i)
+      cat.variants_m.push_back(read_size(variants->at(i)));
   if (cat.variants_m.empty()) cat.variants_m.push_back(cat.typical_size_m);
 
   auto rooms = c["rooms"];
@@ -85,7 +86,8 @@ Category read_category(const JsonView& c, int index) {
   cat.openable = flag("openable");
   cat.multiple_per_room = flag("multiple_per_room");
   cat.affordances = read_strings(c.get("affordances"));
-  for (auto& s : read_strings(c.get("asset_prefixes"))) cat.asset_prefixes.push_back(letters_lower(s));
+  for (auto& s : read_strings(c.get("asset_prefixes")))
+    cat.asset_prefixes.push_back(letters_lower(s));
   for (auto& s : read_strings(c.get("asset_substrings")))
     cat.asset_substrings.push_back(letters_lower(s));
   if (cat.asset_prefixes.empty()) cat.asset_prefixes.push_back(letters_lower(cat.name));
@@ -140,7 +142,8 @@ Result<CategoryTable> CategoryTable::load(const std::string& path) {
 const CategoryTable& CategoryTable::builtin() {
   static const CategoryTable table = [] {
     auto t = load(assets_dir() + "/categories.json");
-    if (!t) throw std::runtime_error("the embedded category table is broken: " + t.error().message());
+    if (!t)
+      throw std::runtime_error("the embedded category table is broken: " + t.error().message());
     return std::move(t).value();
   }();
   return table;
@@ -173,7 +176,8 @@ const std::string& assets_dir() {
   static const std::string dir = [] {
     namespace fs = std::filesystem;
     if (const char* env = std::getenv("COGDDN_ASSETS"); env && *env) return std::string(env);
-    if (fs::exists(fs::path(COGDDN_ASSETS_DIR) / "categories.json")) return std::string(COGDDN_ASSETS_DIR);
+    if (fs::exists(fs::path(COGDDN_ASSETS_DIR) / "categories.json"))
+      return std::string(COGDDN_ASSETS_DIR);
     char exe[PATH_MAX];
     ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     if (n > 0) {

@@ -36,7 +36,7 @@ struct ReceptacleRule {
 };
 
 struct Category {
-  int index = -1;  // position in the table, 0..108, stable for a table version
+  int index = -1;    // position in the table, 0..108, stable for a table version
   std::string name;  // ProcTHOR's objectType ("Mug", "CounterTop")
   // bounding-box extents in the asset's own frame: x width, y height, z depth (m)
   Vec3 typical_size_m, min_size_m, max_size_m;

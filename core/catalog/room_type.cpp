@@ -4,10 +4,14 @@ namespace cogddn::core {
 
 std::string_view room_type_name(RoomType t) {
   switch (t) {
-    case RoomType::Kitchen: return "Kitchen";
-    case RoomType::LivingRoom: return "LivingRoom";
-    case RoomType::Bedroom: return "Bedroom";
-    case RoomType::Bathroom: return "Bathroom";
+    case RoomType::Kitchen:
+      return "Kitchen";
+    case RoomType::LivingRoom:
+      return "LivingRoom";
+    case RoomType::Bedroom:
+      return "Bedroom";
+    case RoomType::Bathroom:
+      return "Bathroom";
   }
   return "?";
 }

@@ -24,8 +24,7 @@ inline int64_t unix_ms() {
 
 // Nanoseconds on the steady clock, for idle timers kept in atomics.
 inline int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             SteadyClock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now().time_since_epoch())
       .count();
 }
 

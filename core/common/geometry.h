@@ -11,8 +11,12 @@
 namespace cogddn::core {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg_to_rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 // A point or direction in the top-down plane.
 struct Vec2 {
@@ -28,7 +32,9 @@ struct Vec2 {
   double norm() const { return std::hypot(x, z); }
 };
 
-inline double distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
+inline double distance(Vec2 a, Vec2 b) {
+  return (a - b).norm();
+}
 
 // The unit direction an agent with this yaw faces.
 inline Vec2 heading(double yaw_deg) {

@@ -13,17 +13,23 @@ cv::Mat to_mat(const Image& image) {
   const int type = image.channels == 1 ? CV_8UC1 : image.channels == 3 ? CV_8UC3 : CV_8UC4;
   cv::Mat m(image.height, image.width, type, const_cast<uint8_t*>(image.pixels.data()));
   cv::Mat out;
-  if (image.channels == 3) cv::cvtColor(m, out, cv::COLOR_RGB2BGR);
-  else if (image.channels == 4) cv::cvtColor(m, out, cv::COLOR_RGBA2BGRA);
-  else out = m.clone();
+  if (image.channels == 3)
+    cv::cvtColor(m, out, cv::COLOR_RGB2BGR);
+  else if (image.channels == 4)
+    cv::cvtColor(m, out, cv::COLOR_RGBA2BGRA);
+  else
+    out = m.clone();
   return out;
 }
 
 Image from_mat(const cv::Mat& m) {
   cv::Mat rgb;
-  if (m.channels() == 3) cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
-  else if (m.channels() == 4) cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA);
-  else rgb = m;
+  if (m.channels() == 3)
+    cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
+  else if (m.channels() == 4)
+    cv::cvtColor(m, rgb, cv::COLOR_BGRA2RGBA);
+  else
+    rgb = m;
   Image img(rgb.cols, rgb.rows, rgb.channels());
   for (int y = 0; y < rgb.rows; ++y)
     std::copy_n(rgb.ptr<uint8_t>(y), size_t(rgb.cols) * rgb.channels(), img.at(0, y));
@@ -57,7 +63,8 @@ Status write_png(const Image& image, const std::string& path) {
 Result<Image> read_png(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path, "cannot open file"};
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   return decode_png(bytes, path);
 }
 

@@ -9,22 +9,29 @@ namespace cogddn::core {
 namespace {
 const char* type_name(const Json& j) {
   switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::object:
+      return "an object";
+    case Json::value_t::array:
+      return "an array";
+    case Json::value_t::string:
+      return "a string";
+    case Json::value_t::boolean:
+      return "a boolean";
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case Json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 }  // namespace
 
 JsonView JsonView::operator[](const char* key) const {
-  if (!j_->is_object()) fail(std::string("expected an object with \"") + key + "\", got " +
-                             type_name(*j_));
+  if (!j_->is_object())
+    fail(std::string("expected an object with \"") + key + "\", got " + type_name(*j_));
   auto it = j_->find(key);
   if (it == j_->end()) fail(std::string("missing \"") + key + "\"");
   return JsonView(*it, path_.empty() ? key : path_ + "." + key);
@@ -86,8 +93,8 @@ Result<Json> parse_json_text(std::string_view text, const std::string& source) {
   try {
     return Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
-    return Error{source, std::string("invalid JSON at byte ") + std::to_string(e.byte) +
-                             ": " + e.what()};
+    return Error{source,
+                 std::string("invalid JSON at byte ") + std::to_string(e.byte) + ": " + e.what()};
   } catch (const Json::exception& e) {
     // A number beyond double's range ("1E624") is out_of_range, not a parse_error.
     return Error{source, std::string("invalid JSON: ") + e.what()};

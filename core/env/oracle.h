@@ -16,8 +16,8 @@ namespace cogddn::core {
 struct GoalObject {
   std::string object_id;
   std::string category;
-  Vec3 center;   // world, centre of its bounding box
-  Vec3 size;     // bounding box extents (asset frame)
+  Vec3 center;  // world, centre of its bounding box
+  Vec3 size;    // bounding box extents (asset frame)
   uint32_t instance_id = 0;
 };
 

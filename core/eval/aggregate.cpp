@@ -14,11 +14,15 @@ Interval wilson_of_mean(double mean, long n) {
   const double nn = double(n);
   const double z2 = z * z;
   const double centre = (mean + z2 / (2 * nn)) / (1 + z2 / nn);
-  const double half = z * std::sqrt(std::max(0.0, mean * (1 - mean)) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
-  return {mean <= 0 ? 0.0 : std::max(0.0, centre - half), mean >= 1 ? 1.0 : std::min(1.0, centre + half)};
+  const double half =
+      z * std::sqrt(std::max(0.0, mean * (1 - mean)) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
+  return {mean <= 0 ? 0.0 : std::max(0.0, centre - half),
+          mean >= 1 ? 1.0 : std::min(1.0, centre + half)};
 }
 
-Json interval_json(const Interval& i) { return Json::array({i.lo, i.hi}); }
+Json interval_json(const Interval& i) {
+  return Json::array({i.lo, i.hi});
+}
 
 }  // namespace
 
@@ -54,7 +58,9 @@ EvalMetrics aggregate(const std::vector<EpisodeResult>& results) {
   sorted.reserve(results.size());
   for (const EpisodeResult& r : results) sorted.push_back(&r);
   std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const EpisodeResult* a, const EpisodeResult* b) { return a->episode.index < b->episode.index; });
+                   [](const EpisodeResult* a, const EpisodeResult* b) {
+                     return a->episode.index < b->episode.index;
+                   });
 
   EvalMetrics m;
   std::map<std::string, std::vector<const EpisodeResult*>> cells, categories;
@@ -102,7 +108,8 @@ Json eval_metrics_to_json(const EvalMetrics& m) {
   for (const RoundMetrics& r : m.rounds) {
     Json rc = Json::object();
     for (const auto& [cell, b] : r.cells) rc[cell] = metric_block_to_json(b);
-    rounds.push_back({{"round", r.round}, {"overall", metric_block_to_json(r.overall)}, {"cells", rc}});
+    rounds.push_back(
+        {{"round", r.round}, {"overall", metric_block_to_json(r.overall)}, {"cells", rc}});
   }
   return {{"overall", metric_block_to_json(m.overall)},
           {"cells", cells},
@@ -111,9 +118,10 @@ Json eval_metrics_to_json(const EvalMetrics& m) {
 }
 
 Result<std::vector<EpisodeResult>> merge_results(std::vector<EpisodeResult> results) {
-  std::stable_sort(results.begin(), results.end(), [](const EpisodeResult& a, const EpisodeResult& b) {
-    return a.episode.index < b.episode.index;
-  });
+  std::stable_sort(results.begin(), results.end(),
+                   [](const EpisodeResult& a, const EpisodeResult& b) {
+                     return a.episode.index < b.episode.index;
+                   });
   std::vector<EpisodeResult> out;
   out.reserve(results.size());
   for (EpisodeResult& r : results) {
@@ -123,8 +131,9 @@ Result<std::vector<EpisodeResult>> merge_results(std::vector<EpisodeResult> resu
       kept.erase("usage");
       again.erase("usage");
       if (kept != again)
-        return Error{"episode " + std::to_string(r.episode.index) + " (" + r.episode.spec.id + ")",
-                     "appears twice with different results: were the shards run with different settings?"};
+        return Error{
+            "episode " + std::to_string(r.episode.index) + " (" + r.episode.spec.id + ")",
+            "appears twice with different results: were the shards run with different settings?"};
       continue;
     }
     out.push_back(std::move(r));

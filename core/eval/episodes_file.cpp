@@ -10,7 +10,8 @@ namespace cogddn::core {
 Json rejected_draws_to_json(const std::map<std::string, RejectedDraws>& rejected) {
   Json out = Json::object();
   for (const auto& [cell, r] : rejected)
-    out[cell] = {{"unsolvable", r.unsolvable}, {"no_category", r.no_category}, {"total", r.total()}};
+    out[cell] = {
+        {"unsolvable", r.unsolvable}, {"no_category", r.no_category}, {"total", r.total()}};
   return out;
 }
 
@@ -30,7 +31,8 @@ Result<EpisodeSet> episode_set_from_json(const Json& j, const std::string& sourc
     if (!root.is_object()) root.fail("expected an episodes file object");
     if (auto f = root.get("format"); !f || f->str() != "cogddn-episodes")
       root.fail("not an episodes file (\"format\": \"cogddn-episodes\" is missing)");
-    if (root["version"].integer() != 1) root["version"].fail("unsupported version (this program reads 1)");
+    if (root["version"].integer() != 1)
+      root["version"].fail("unsupported version (this program reads 1)");
     EpisodeSet set;
     if (auto s = root.get("sampling")) set.sampling = s->raw();
     if (auto r = root.get("rejected_draws"); r && r->is_object())
@@ -44,7 +46,8 @@ Result<EpisodeSet> episode_set_from_json(const Json& j, const std::string& sourc
       auto e = eval_episode_from_json(episodes.at(i));
       if (!e) return e.error().within(source);
       if (!seen.insert(e->index).second)
-        return Error{source + ": episodes[" + std::to_string(i) + "]", "index " + std::to_string(e->index) + " twice"};
+        return Error{source + ": episodes[" + std::to_string(i) + "]",
+                     "index " + std::to_string(e->index) + " twice"};
       set.episodes.push_back(std::move(e).value());
     }
     if (set.episodes.empty()) return Error{source, "the file holds no episodes"};

@@ -21,9 +21,9 @@ struct RejectedDraws {
 };
 
 struct EpisodeSet {
-  std::vector<EvalEpisode> episodes;          // by index
+  std::vector<EvalEpisode> episodes;              // by index
   std::map<std::string, RejectedDraws> rejected;  // by cell (summed over rounds)
-  Json sampling = Json::object();             // seed, splits, per-cell seeds
+  Json sampling = Json::object();                 // seed, splits, per-cell seeds
 };
 
 Json episode_set_to_json(const EpisodeSet& set);

@@ -23,7 +23,8 @@ std::string seed_to_hex(uint64_t seed) {
 }
 
 Result<uint64_t> seed_from_hex(const std::string& text) {
-  if (text.empty() || text.size() > 16) return Error{"", "expected 1 to 16 hex digits, got \"" + text + "\""};
+  if (text.empty() || text.size() > 16)
+    return Error{"", "expected 1 to 16 hex digits, got \"" + text + "\""};
   uint64_t v = 0;
   for (char c : text) {
     int d;
@@ -64,7 +65,8 @@ Result<EvalEpisode> eval_episode_from_json(const JsonView& j) {
     e.spec.id = j["id"].str();
     e.cell = j["cell"].str();
     if (cell_position(e.cell) < 0)
-      j["cell"].fail("unknown cell \"" + e.cell + "\" (seen-seen, seen-unseen, unseen-seen, unseen-unseen)");
+      j["cell"].fail("unknown cell \"" + e.cell +
+                     "\" (seen-seen, seen-unseen, unseen-seen, unseen-unseen)");
     if (auto v = j.get("round")) e.round = int(v->number_in(1, 1e6));
     e.spec.house = j["house"].str();
     e.spec.demand = j["demand"].str();
@@ -92,24 +94,24 @@ Json episode_result_to_json(const EpisodeResult& r) {
   const EvalEpisode& e = r.episode;
   Json nearest = std::isfinite(r.nearest_goal_m) ? Json(r.nearest_goal_m) : Json(nullptr);
   Json j = {{"index", e.index},
-          {"id", e.spec.id},
-          {"cell", e.cell},
-          {"round", e.round},
-          {"outcome", r.navigation_success ? "success" : "failure"},
-          {"steps", r.steps},
-          {"path_length_m", r.path_length_m},
-          {"shortest_length_m", r.shortest_length_m},
-          {"nearest_goal_m", nearest},
-          {"called_done", r.called_done},
-          {"nsr", r.navigation_success},
-          {"ssr", r.selection_success},
-          {"spl", r.spl},
-          {"failure", r.failure},
-          {"ever_matched", r.ever_matched},
-          {"kb_written", r.kb_written},
-          {"modality", r.modality},
-          {"memory", r.memory_mode},
-          {"episode", eval_episode_to_json(e)}};
+            {"id", e.spec.id},
+            {"cell", e.cell},
+            {"round", e.round},
+            {"outcome", r.navigation_success ? "success" : "failure"},
+            {"steps", r.steps},
+            {"path_length_m", r.path_length_m},
+            {"shortest_length_m", r.shortest_length_m},
+            {"nearest_goal_m", nearest},
+            {"called_done", r.called_done},
+            {"nsr", r.navigation_success},
+            {"ssr", r.selection_success},
+            {"spl", r.spl},
+            {"failure", r.failure},
+            {"ever_matched", r.ever_matched},
+            {"kb_written", r.kb_written},
+            {"modality", r.modality},
+            {"memory", r.memory_mode},
+            {"episode", eval_episode_to_json(e)}};
   if (!r.usage.empty()) j["usage"] = usage_to_json(r.usage);
   return j;
 }
@@ -139,7 +141,8 @@ Result<EpisodeResult> episode_result_from_json(const JsonView& j) {
       if (!usage) return usage.error();
       r.usage = std::move(usage).value();
     }
-    if (r.selection_success && !r.navigation_success) j["ssr"].fail("selection success without navigation success");
+    if (r.selection_success && !r.navigation_success)
+      j["ssr"].fail("selection success without navigation success");
     return r;
   } catch (const JsonError& err) {
     return err.error();

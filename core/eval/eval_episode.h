@@ -18,18 +18,19 @@ namespace cogddn::core {
 
 // The four cells of the paper's Table 1, scene split first, in table order.
 inline const std::vector<std::string>& all_cells() {
-  static const std::vector<std::string> cells = {"seen-seen", "seen-unseen", "unseen-seen", "unseen-unseen"};
+  static const std::vector<std::string> cells = {"seen-seen", "seen-unseen", "unseen-seen",
+                                                 "unseen-unseen"};
   return cells;
 }
 // Position of a cell in all_cells(); -1 for an unknown name.
 int cell_position(const std::string& cell);
 
 struct EvalEpisode {
-  int64_t index = 0;     // position in the evaluation's episode list: orders merges and shards
-  std::string cell;      // "seen-unseen": scene split, then instruction split
-  int round = 1;         // reflection round, from 1
-  std::string category;  // the category drawn (present in the house); the demand is one of its
-  uint64_t seed = 0;     // the agent's episode seed
+  int64_t index = 0;       // position in the evaluation's episode list: orders merges and shards
+  std::string cell;        // "seen-unseen": scene split, then instruction split
+  int round = 1;           // reflection round, from 1
+  std::string category;    // the category drawn (present in the house); the demand is one of its
+  uint64_t seed = 0;       // the agent's episode seed
   int rejected_draws = 0;  // draws rejected (unsolvable, no usable category) before this one
   int expert_actions = 0;  // length of the expert's lattice plan from the start
   EpisodeSpec spec;        // id, house, demand, goal categories, start, step limit
@@ -51,10 +52,10 @@ struct EpisodeResult {
   double nearest_goal_m = 0;     // from the final position; a large number without goals
   std::string failure;           // "" on success, else "never matched", "wrong Done", ...
   bool ever_matched = false;
-  int kb_written = 0;        // knowledge-base entries the episode wrote (merged at the end)
-  std::string modality;      // what the agent used, from its step records
-  std::string memory_mode;   // "short", "map", "none", "oracle"
-  UsageTotals usage;         // model calls, tokens, latency; empty for a builtin-only agent
+  int kb_written = 0;       // knowledge-base entries the episode wrote (merged at the end)
+  std::string modality;     // what the agent used, from its step records
+  std::string memory_mode;  // "short", "map", "none", "oracle"
+  UsageTotals usage;        // model calls, tokens, latency; empty for a builtin-only agent
 };
 
 // One results.jsonl line: {"index", "id", "cell", "round", "outcome": "success"|"failure",

@@ -33,7 +33,7 @@ struct EpisodeEnd {
   double path_length_m = 0;              // executed
   double shortest_length_m = 0;          // geodesic l; the episode is unsolvable if < 0
   double success_distance_m = 1.5;
-  double selection_iou = 0.5;            // SSR needs IoU strictly above this
+  double selection_iou = 0.5;  // SSR needs IoU strictly above this
 };
 
 struct EpisodeScore {

@@ -49,7 +49,8 @@ std::string cell_title(const std::string& cell) {
   return scenes + " scenes, " + ins + " instructions";
 }
 
-std::string table_markdown(const std::vector<TableRow>& rows, const std::vector<std::string>& cells) {
+std::string table_markdown(const std::vector<TableRow>& rows,
+                           const std::vector<std::string>& cells) {
   std::string out = "| Method | Modality | Memory |";
   std::string rule = "|---|---|---|";
   for (const std::string& c : cells) {
@@ -59,8 +60,8 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::vector<
   }
   out += "\n" + rule + "\n";
   for (const TableRow& r : rows) {
-    out += "| " + r.method + (r.note.empty() || r.applicable ? "" : " (" + r.note + ")") + " | " + r.modality +
-           " | " + r.memory + " |";
+    out += "| " + r.method + (r.note.empty() || r.applicable ? "" : " (" + r.note + ")") + " | " +
+           r.modality + " | " + r.memory + " |";
     for (const std::string& c : cells) {
       auto it = r.cells.find(c);
       if (!r.applicable || it == r.cells.end() || it->second.episodes == 0) {
@@ -79,27 +80,33 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::vector<
   return out;
 }
 
-std::string intervals_markdown(const std::vector<TableRow>& rows, const std::vector<std::string>& cells) {
+std::string intervals_markdown(const std::vector<TableRow>& rows,
+                               const std::vector<std::string>& cells) {
   std::string out =
-      "| Method | Cell | Episodes | NSR [95 % CI] | SPL [95 % CI] | SSR [95 % CI] |\n|---|---|---:|---|---|---|\n";
+      "| Method | Cell | Episodes | NSR [95 % CI] | SPL [95 % CI] | SSR [95 % CI] "
+      "|\n|---|---|---:|---|---|---|\n";
   for (const TableRow& r : rows) {
     if (!r.applicable) continue;
     for (const std::string& c : cells) {
       auto it = r.cells.find(c);
       if (it == r.cells.end() || it->second.episodes == 0) continue;
       const MetricBlock& m = it->second;
-      out += "| " + r.method + " | " + c + " | " + std::to_string(m.episodes) + " | " + with_interval(m.nsr) + " | " +
-             with_interval(m.spl) + " | " + with_interval(m.ssr) + " |\n";
+      out += "| " + r.method + " | " + c + " | " + std::to_string(m.episodes) + " | " +
+             with_interval(m.nsr) + " | " + with_interval(m.spl) + " | " + with_interval(m.ssr) +
+             " |\n";
     }
   }
   return out;
 }
 
 std::string table_csv(const std::vector<TableRow>& rows, const std::vector<std::string>& cells) {
-  std::string out = "method,modality,memory,cell,episodes,nsr,nsr_lo,nsr_hi,spl,spl_lo,spl_hi,ssr,ssr_lo,ssr_hi,note\n";
+  std::string out =
+      "method,modality,memory,cell,episodes,nsr,nsr_lo,nsr_hi,spl,spl_lo,spl_hi,ssr,ssr_lo,ssr_hi,"
+      "note\n";
   for (const TableRow& r : rows) {
     for (const std::string& c : cells) {
-      out += csv_field(r.method) + "," + csv_field(r.modality) + "," + csv_field(r.memory) + "," + c + ",";
+      out += csv_field(r.method) + "," + csv_field(r.modality) + "," + csv_field(r.memory) + "," +
+             c + ",";
       auto it = r.cells.find(c);
       if (!r.applicable || it == r.cells.end()) {
         out += "0,,,,,,,,,," + csv_field(r.note) + "\n";
@@ -108,7 +115,8 @@ std::string table_csv(const std::vector<TableRow>& rows, const std::vector<std::
       const MetricBlock& m = it->second;
       out += std::to_string(m.episodes);
       for (const Rate* rate : {&m.nsr, &m.spl, &m.ssr})
-        out += "," + fraction(rate->value) + "," + fraction(rate->ci.lo) + "," + fraction(rate->ci.hi);
+        out +=
+            "," + fraction(rate->value) + "," + fraction(rate->ci.lo) + "," + fraction(rate->ci.hi);
       out += "," + csv_field(r.note) + "\n";
     }
   }
@@ -121,8 +129,8 @@ std::string rounds_markdown(const std::vector<RoundMetrics>& rounds) {
       "|---:|---:|---|---|---|---:|\n";
   for (const RoundMetrics& r : rounds)
     out += "| " + std::to_string(r.round) + " | " + std::to_string(r.overall.episodes) + " | " +
-           with_interval(r.overall.nsr) + " | " + with_interval(r.overall.spl) + " | " + with_interval(r.overall.ssr) +
-           " | " + std::to_string(r.overall.kb_written) + " |\n";
+           with_interval(r.overall.nsr) + " | " + with_interval(r.overall.spl) + " | " +
+           with_interval(r.overall.ssr) + " | " + std::to_string(r.overall.kb_written) + " |\n";
   return out;
 }
 

@@ -13,9 +13,9 @@
 namespace cogddn::core {
 
 struct TableRow {
-  std::string method;    // "CogDDN (builtin)", "Random", ...
-  std::string modality;  // "depth + detections", "none", ...
-  std::string memory;    // "short", "map", "none", "oracle"
+  std::string method;      // "CogDDN (builtin)", "Random", ...
+  std::string modality;    // "depth + detections", "none", ...
+  std::string memory;      // "short", "map", "none", "oracle"
   bool applicable = true;  // false: the row is listed with its note and no numbers
   std::string note;        // why not applicable, or what the row changes
   std::map<std::string, MetricBlock> cells;
@@ -25,9 +25,11 @@ struct TableRow {
 std::string cell_title(const std::string& cell);
 
 // The main table; `cells` picks and orders the columns.
-std::string table_markdown(const std::vector<TableRow>& rows, const std::vector<std::string>& cells);
+std::string table_markdown(const std::vector<TableRow>& rows,
+                           const std::vector<std::string>& cells);
 // One line per (row, cell): episodes and each metric with its interval.
-std::string intervals_markdown(const std::vector<TableRow>& rows, const std::vector<std::string>& cells);
+std::string intervals_markdown(const std::vector<TableRow>& rows,
+                               const std::vector<std::string>& cells);
 // method,modality,memory,cell,episodes,nsr,nsr_lo,nsr_hi,spl,spl_lo,spl_hi,ssr,ssr_lo,ssr_hi,note
 std::string table_csv(const std::vector<TableRow>& rows, const std::vector<std::string>& cells);
 // Reflection rounds: one line per round with the three metrics and their intervals.

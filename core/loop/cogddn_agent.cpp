@@ -136,16 +136,17 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
   if (d.action == Action::Done) rec.selected_box = d.thought.selected_box;
   rec.queue.assign(correction_.empty() ? plan_.begin() : correction_.begin(),
                    correction_.empty() ? plan_.end() : correction_.end());
-  match_exchanges.insert(match_exchanges.end(), d.thought.exchanges.begin(), d.thought.exchanges.end());
+  match_exchanges.insert(match_exchanges.end(), d.thought.exchanges.begin(),
+                         d.thought.exchanges.end());
   d.thought.exchanges = std::move(match_exchanges);
   rec.thought = d.thought;
 
   // Keep the state for reflection, unless this step is itself following a correction.
   if (rec.process != StepProcess::ReflectQueued && rec.process != StepProcess::Reflect) {
-    Snapshot snap{obs,          dets,
-                  fs,           d.thought,
-                  d.process,    m->matched,
-                  target,       make_situation(d.process, fs, obs.pose, target, obstacle_flag_),
+    Snapshot snap{obs,       dets,
+                  fs,        d.thought,
+                  d.process, m->matched,
+                  target,    make_situation(d.process, fs, obs.pose, target, obstacle_flag_),
                   obs.step};
     last_ = std::move(snap);
   }
@@ -270,7 +271,8 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
   return d;
 }
 
-CogDdnAgent::Decision CogDdnAgent::explore(const View& view, const std::vector<std::string>& candidates,
+CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
+                                           const std::vector<std::string>& candidates,
                                            StepRecord& rec) {
   // System I, explore: pop S_q, or plan anew when it is empty or X is set.
   Decision d;
@@ -280,7 +282,8 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view, const std::vector<s
     d.action = plan_.front();
     plan_.pop_front();
     rec.process = StepProcess::ExploreQueued;
-    d.thought.description = "Nothing in view satisfies the demand; continuing the exploration plan.";
+    d.thought.description =
+        "Nothing in view satisfies the demand; continuing the exploration plan.";
     d.thought.reasoning = last_ ? last_->thought.reasoning : "";
     d.thought.decision = {*d.action};
     return d;
@@ -296,7 +299,8 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view, const std::vector<s
   return d;
 }
 
-std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const {
+std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation& s,
+                                             StepRecord& rec) const {
   if (!kb_use_allows(spec_.kb_use, process)) return {};
   std::vector<KbMatch> examples = kb_->nearest(s, spec_.kb_neighbours);
   for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);

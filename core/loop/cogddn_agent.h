@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "core/catalog/category_table.h"
-#include "core/kb/kb_use.h"
 #include "core/kb/kb_reader.h"
+#include "core/kb/kb_use.h"
 #include "core/loop/agent.h"
 #include "core/loop/exploration_map.h"
 #include "core/loop/hindrance.h"
@@ -102,14 +102,15 @@ class CogDdnAgent : public Agent {
   std::optional<MatchStep> match(const View& view, StepRecord& rec);
   Decision reflect(const View& view, bool has_target, StepRecord& rec);
   Decision continue_correction(bool has_target, StepRecord& rec);
-  Decision exploit(const View& view, const std::vector<Match>& matched, const TargetEstimate& target,
-                   StepRecord& rec);
+  Decision exploit(const View& view, const std::vector<Match>& matched,
+                   const TargetEstimate& target, StepRecord& rec);
   Decision explore(const View& view, const std::vector<std::string>& candidates, StepRecord& rec);
   // The nearest experiences for `process` when --kb-use allows it, noted in the record.
   std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
   // The corrected experience reflection stores for the snapshot before hindrance `h`.
   KbEntry reflection_entry(const Hindrance& h, const Thought& corrected) const;
-  std::optional<TargetEstimate> track_target(const Observation& obs, const std::vector<Detection>& dets,
+  std::optional<TargetEstimate> track_target(const Observation& obs,
+                                             const std::vector<Detection>& dets,
                                              const std::vector<Match>& matched);
   void remember_outcome(Action action, bool success, const Pose& pose_after);
 
@@ -126,7 +127,7 @@ class CogDdnAgent : public Agent {
   ShortTermMemory memory_;
   HindranceDetector hindrance_;
   std::optional<ExplorationMap> map_;
-  std::deque<Action> plan_;        // S_q (explore) or the rest of an exploit sequence
+  std::deque<Action> plan_;  // S_q (explore) or the rest of an exploit sequence
   bool plan_is_exploit_ = false;
   std::deque<Action> correction_;  // S_n being executed
   bool obstacle_flag_ = false;     // X

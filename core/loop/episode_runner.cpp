@@ -7,20 +7,28 @@ namespace cogddn::core {
 
 const char* failure_reason_name(FailureReason r) {
   switch (r) {
-    case FailureReason::None: return "";
-    case FailureReason::NeverMatched: return "never matched";
-    case FailureReason::WrongDone: return "wrong Done";
-    case FailureReason::TimedOut: return "timed out";
-    case FailureReason::Stuck: return "stuck";
-    case FailureReason::AgentFailed: return "agent failed";
+    case FailureReason::None:
+      return "";
+    case FailureReason::NeverMatched:
+      return "never matched";
+    case FailureReason::WrongDone:
+      return "wrong Done";
+    case FailureReason::TimedOut:
+      return "timed out";
+    case FailureReason::Stuck:
+      return "stuck";
+    case FailureReason::AgentFailed:
+      return "agent failed";
   }
   return "";
 }
 
 FailureReason classify_failure(const EpisodeOutcome& o) {
   if (o.score.navigation_success) return FailureReason::None;
-  if (!o.records.empty() && !o.records.back().action && o.steps < o.spec.max_steps) return FailureReason::AgentFailed;
-  if (o.end.called_done) return o.ever_matched ? FailureReason::WrongDone : FailureReason::NeverMatched;
+  if (!o.records.empty() && !o.records.back().action && o.steps < o.spec.max_steps)
+    return FailureReason::AgentFailed;
+  if (o.end.called_done)
+    return o.ever_matched ? FailureReason::WrongDone : FailureReason::NeverMatched;
   if (!o.ever_matched) return FailureReason::NeverMatched;
   // Out of steps: stuck if the last 20 steps went nowhere.
   const size_t n = o.records.size();
@@ -29,8 +37,9 @@ FailureReason classify_failure(const EpisodeOutcome& o) {
   return FailureReason::TimedOut;
 }
 
-EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle, const EpisodeSpec& spec,
-                           uint64_t episode_seed, const StepCallback& on_step) {
+EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
+                           const EpisodeSpec& spec, uint64_t episode_seed,
+                           const StepCallback& on_step) {
   const auto t_start = SteadyClock::now();
   EpisodeOutcome out;
   out.spec = spec;
@@ -45,11 +54,13 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   }
   const EpisodeProgress& progress = stepper.progress();
   const double success_m = env.agent_spec().success_distance_m;
-  const double shortest = oracle.geodesic_to_goal(spec.start.position, spec.goal_categories, success_m).value_or(-1);
+  const double shortest =
+      oracle.geodesic_to_goal(spec.start.position, spec.goal_categories, success_m).value_or(-1);
   const Observation& last = stepper.current();
   out.steps = progress.steps;
   out.ever_matched = progress.ever_matched;
-  out.end = measure_end(oracle, spec, last.frame.get(), last.pose.position, progress, shortest, success_m);
+  out.end = measure_end(oracle, spec, last.frame.get(), last.pose.position, progress, shortest,
+                        success_m);
   out.score = score_episode(out.end);
   out.failure = classify_failure(out);
   out.experiences = agent.take_experiences();

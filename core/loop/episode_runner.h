@@ -26,7 +26,7 @@ struct EpisodeOutcome {
   EpisodeEnd end;  // what the metrics saw
   EpisodeScore score;
   FailureReason failure = FailureReason::None;
-  int steps = 0;          // actions executed
+  int steps = 0;  // actions executed
   bool ever_matched = false;
   double wall_ms = 0;
   std::vector<KbEntry> experiences;  // written by the agent, for the merge
@@ -37,8 +37,9 @@ struct EpisodeOutcome {
 using StepCallback = std::function<bool(const StepRecord&)>;
 
 // Runs `spec` in `env` with `agent` (reset here). The oracle scores it at the end.
-EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle, const EpisodeSpec& spec,
-                           uint64_t episode_seed, const StepCallback& on_step = nullptr);
+EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
+                           const EpisodeSpec& spec, uint64_t episode_seed,
+                           const StepCallback& on_step = nullptr);
 
 // Decides why a finished, unsuccessful episode failed.
 FailureReason classify_failure(const EpisodeOutcome& outcome);

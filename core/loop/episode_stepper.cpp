@@ -42,7 +42,7 @@ StepResult EpisodeStepper::step(const StepChoice& choice) {
   StepResult out;
   if (over()) {
     out.kind = StepResult::Kind::Over;
-    out.error = progress_.called_done   ? "the episode has ended with Done"
+    out.error = progress_.called_done    ? "the episode has ended with Done"
                 : progress_.agent_failed ? "the agent could not decide"
                                          : "the episode has reached its step limit";
     return out;

@@ -16,10 +16,10 @@ namespace cogddn::core {
 
 struct ExplorationMapSpec {
   double cell_m = 0.1;
-  double extent_m = 40.0;      // square side, centred on the start position
-  double max_range_m = 4.0;    // depth beyond this is too noisy to mark free floor
+  double extent_m = 40.0;    // square side, centred on the start position
+  double max_range_m = 4.0;  // depth beyond this is too noisy to mark free floor
   double agent_radius_m = 0.2;
-  int pixel_stride = 3;        // unproject every n-th pixel in each direction
+  int pixel_stride = 3;  // unproject every n-th pixel in each direction
 };
 
 class ExplorationMap {

@@ -13,11 +13,11 @@
 namespace cogddn::core {
 
 struct HindranceSpec {
-  int no_progress_steps = 8;           // k
-  double exploit_progress_m = 0.3;     // the target must come this much closer in k steps
-  double explore_progress_m = 0.5;     // the agent must move this far in 1.5 k steps
+  int no_progress_steps = 8;        // k
+  double exploit_progress_m = 0.3;  // the target must come this much closer in k steps
+  double explore_progress_m = 0.5;  // the agent must move this far in 1.5 k steps
   int oscillation_window = 8;
-  int explore_blocked_repeats = 2;     // explore replans itself on one blocked move (X)
+  int explore_blocked_repeats = 2;  // explore replans itself on one blocked move (X)
 };
 
 class HindranceDetector {

@@ -39,10 +39,10 @@ struct Match {
 // this frame's detection, or remembered for a few steps after it left the view.
 struct TargetEstimate {
   std::string category;
-  double bearing_deg = 0;   // + to the right
-  double distance_m = 0;    // horizontal, camera to the object's centre
-  double height_m = 0;      // the centre's height above the floor
-  bool in_view = false;     // detected in the current frame
+  double bearing_deg = 0;       // + to the right
+  double distance_m = 0;        // horizontal, camera to the object's centre
+  double height_m = 0;          // the centre's height above the floor
+  bool in_view = false;         // detected in the current frame
   std::optional<PixelBox> box;  // its 2D box when in view
   int steps_since_seen = 0;
 };
@@ -64,9 +64,9 @@ struct MatchOutput {
 struct ExploreInput {
   const std::string& demand;
   const View& view;
-  const ShortTermMemory& memory;  // S'
-  bool obstacle_flag = false;     // X: the last MoveAhead was blocked
-  const ExplorationMap* map = nullptr;  // only with --memory map
+  const ShortTermMemory& memory;         // S'
+  bool obstacle_flag = false;            // X: the last MoveAhead was blocked
+  const ExplorationMap* map = nullptr;   // only with --memory map
   const std::vector<KbMatch>& examples;  // retrieved experiences (--kb-use all), nearest first
   const std::vector<std::string>& candidates;  // T: what to look for
 };
@@ -80,7 +80,7 @@ struct ExploitInput {
   bool obstacle_flag = false;
   const ExplorationMap* map = nullptr;
   const std::vector<KbMatch>& examples;  // retrieved experiences, nearest first
-  bool single_action = true;  // false: the ablation that emits a whole sequence
+  bool single_action = true;             // false: the ablation that emits a whole sequence
 };
 
 // Why the analytic process was called.

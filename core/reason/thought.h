@@ -27,9 +27,9 @@ struct Exchange {
 
 // The D, R, S of one decision.
 struct Thought {
-  std::string description;       // D: what the agent sees that matters
-  std::string reasoning;         // R: why the decision follows
-  std::vector<Action> decision;  // S: a sequence when exploring, a single action otherwise
+  std::string description;               // D: what the agent sees that matters
+  std::string reasoning;                 // R: why the decision follows
+  std::vector<Action> decision;          // S: a sequence when exploring, a single action otherwise
   std::optional<PixelBox> selected_box;  // with Done: the chosen object's 2D box
   std::vector<Exchange> exchanges;
   std::optional<int64_t> kb_entry;  // the knowledge-base entry that decided, if any

@@ -5,21 +5,23 @@ namespace cogddn::core {
 Json agent_config_to_json(const AgentConfig& c) {
   const PerceptionSpec& p = c.perception;
   Json j = {{"agent", c.agent},
-          {"reasoner", c.reasoner},
-          {"perception", std::string(perception_mode_name(p.mode))},
-          {"perception_rates",
-           {{"min_pixels", p.min_pixels},
-            {"far_m", p.far_m},
-            {"far_miss_probability", p.far_miss_probability},
-            {"center_noise_fraction", p.center_noise_fraction},
-            {"confusion_probability", p.confusion_probability}}},
-          {"memory", memory_mode_name(c.memory)},
-          {"kb_use", std::string(kb_use_name(c.kb_use))},
-          {"reflection", c.reflection},
-          {"exploit_single_action", c.exploit_single_action},
-          {"matcher", c.oracle_matcher ? "oracle" : "learned"},
-          {"train_instructions", c.train_instructions.empty() ? "assets/demands.json:seen" : c.train_instructions}};
-  if (any_model_role(c.model_backend, c.reasoner)) j["model_backend"] = model_backend_to_json(c.model_backend);
+            {"reasoner", c.reasoner},
+            {"perception", std::string(perception_mode_name(p.mode))},
+            {"perception_rates",
+             {{"min_pixels", p.min_pixels},
+              {"far_m", p.far_m},
+              {"far_miss_probability", p.far_miss_probability},
+              {"center_noise_fraction", p.center_noise_fraction},
+              {"confusion_probability", p.confusion_probability}}},
+            {"memory", memory_mode_name(c.memory)},
+            {"kb_use", std::string(kb_use_name(c.kb_use))},
+            {"reflection", c.reflection},
+            {"exploit_single_action", c.exploit_single_action},
+            {"matcher", c.oracle_matcher ? "oracle" : "learned"},
+            {"train_instructions",
+             c.train_instructions.empty() ? "assets/demands.json:seen" : c.train_instructions}};
+  if (any_model_role(c.model_backend, c.reasoner))
+    j["model_backend"] = model_backend_to_json(c.model_backend);
   return j;
 }
 
@@ -50,9 +52,12 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto r = j.get("perception_rates")) {
       if (auto v = r->get("min_pixels")) c.perception.min_pixels = int(v->number_in(0, 1e6));
       if (auto v = r->get("far_m")) c.perception.far_m = v->number_in(0, 100);
-      if (auto v = r->get("far_miss_probability")) c.perception.far_miss_probability = v->number_in(0, 1);
-      if (auto v = r->get("center_noise_fraction")) c.perception.center_noise_fraction = v->number_in(0, 1);
-      if (auto v = r->get("confusion_probability")) c.perception.confusion_probability = v->number_in(0, 1);
+      if (auto v = r->get("far_miss_probability"))
+        c.perception.far_miss_probability = v->number_in(0, 1);
+      if (auto v = r->get("center_noise_fraction"))
+        c.perception.center_noise_fraction = v->number_in(0, 1);
+      if (auto v = r->get("confusion_probability"))
+        c.perception.confusion_probability = v->number_in(0, 1);
     }
     if (auto v = j.get("memory")) {
       auto m = parse_memory_mode(v->str());
@@ -68,7 +73,8 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto v = j.get("exploit_single_action")) c.exploit_single_action = v->boolean();
     if (auto v = j.get("matcher")) {
       const std::string m = v->str();
-      if (m != "learned" && m != "oracle") v->fail("unknown matcher \"" + m + "\" (learned or oracle)");
+      if (m != "learned" && m != "oracle")
+        v->fail("unknown matcher \"" + m + "\" (learned or oracle)");
       c.oracle_matcher = m == "oracle";
     }
     if (auto v = j.get("train_instructions")) {

@@ -14,15 +14,15 @@
 namespace cogddn::core {
 
 struct AgentConfig {
-  std::string agent = "cogddn";    // cogddn | random | oracle
-  std::string reasoner = "builtin";  // builtin | openai: the default for every role
+  std::string agent = "cogddn";        // cogddn | random | oracle
+  std::string reasoner = "builtin";    // builtin | openai: the default for every role
   ModelBackendSettings model_backend;  // endpoint, model, per-role map (model_settings.h)
-  PerceptionSpec perception;       // noisy by default, DESIGN.md's rates
+  PerceptionSpec perception;           // noisy by default, DESIGN.md's rates
   MemoryMode memory = MemoryMode::Short;
   KbUse kb_use = KbUse::Exploit;
   bool reflection = true;
   bool exploit_single_action = true;
-  bool oracle_matcher = false;     // --matcher oracle
+  bool oracle_matcher = false;  // --matcher oracle
   // What the matcher learns from: a DDN-format file or demands.json:part; "" = the
   // embedded default (assets/demands.json:seen).
   std::string train_instructions;

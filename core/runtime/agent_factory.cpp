@@ -15,7 +15,8 @@ Result<std::shared_ptr<const DemandMatcher>> shared_matcher(const std::string& t
   std::lock_guard<std::mutex> lock(mu);
   if (auto it = cache.find(train_spec); it != cache.end()) return it->second;
   const CategoryTable& table = CategoryTable::builtin();
-  auto set = train_spec.empty() ? InstructionSet::builtin_seen(table) : InstructionSet::load(train_spec, table);
+  auto set = train_spec.empty() ? InstructionSet::builtin_seen(table)
+                                : InstructionSet::load(train_spec, table);
   if (!set) return set.error();
   auto matcher = DemandMatcher::train(*set, table);
   if (!matcher) return matcher.error().within("training the matcher on " + set->source());
@@ -30,7 +31,8 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
     if (!ctx.oracle) return Error{"agent", "the oracle agent needs the house's oracle"};
     return std::unique_ptr<Agent>(std::make_unique<OracleAgent>(ctx.oracle, ctx.goal_categories));
   }
-  if (config.agent != "cogddn") return Error{"agent", "unknown agent \"" + config.agent + "\" (cogddn, random, oracle)"};
+  if (config.agent != "cogddn")
+    return Error{"agent", "unknown agent \"" + config.agent + "\" (cogddn, random, oracle)"};
   if (auto ok = validate(config.model_backend, config.reasoner); !ok) return ok.error();
   if (auto ok = validate(config.perception); !ok) return ok.error();
   auto matcher = shared_matcher(config.train_instructions);
@@ -45,7 +47,8 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.frame_path_prefix = ctx.frame_path_prefix;
   spec.episode_id = ctx.episode_id;
   spec.camera_height_m = ctx.camera_height_m;
-  auto reasoner = make_reasoner(config.reasoner, config.model_backend, std::make_shared<BuiltinReasoner>(*matcher));
+  auto reasoner = make_reasoner(config.reasoner, config.model_backend,
+                                std::make_shared<BuiltinReasoner>(*matcher));
   if (!reasoner) return reasoner.error();
   return std::unique_ptr<Agent>(std::make_unique<CogDdnAgent>(std::move(spec), *reasoner, ctx.kb));
 }

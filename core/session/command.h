@@ -10,12 +10,12 @@
 namespace cogddn::core {
 
 enum class CommandKind {
-  Reset,      // back to step 0 of the episode
-  StepAction, // a person's action (manual control)
-  StepAgent,  // one decision of the agent
-  Run,        // agent decisions until Done, the step limit, `max_steps` more, or Pause
-  Pause,      // stop a Run after its current step
-  Scrub,      // show recorded step n (never calls a reasoner)
+  Reset,       // back to step 0 of the episode
+  StepAction,  // a person's action (manual control)
+  StepAgent,   // one decision of the agent
+  Run,         // agent decisions until Done, the step limit, `max_steps` more, or Pause
+  Pause,       // stop a Run after its current step
+  Scrub,       // show recorded step n (never calls a reasoner)
 };
 
 struct Command {

@@ -32,14 +32,14 @@ const char* run_state_name(RunState s);
 
 struct SessionStatus {
   RunState state = RunState::Ready;
-  bool busy = false;      // a command is being applied
-  int steps = 0;          // actions executed so far; the current observation is step `steps`
+  bool busy = false;  // a command is being applied
+  int steps = 0;      // actions executed so far; the current observation is step `steps`
   Pose pose;
   bool called_done = false;
   double path_length_m = 0;
   double shortest_length_m = -1;  // from the start (the oracle's geodesic)
   double nearest_goal_m = 0;
-  EpisodeScore score;     // as if the episode ended now
+  EpisodeScore score;  // as if the episode ended now
   std::string last_error;
 };
 
@@ -94,7 +94,7 @@ class Session {
  private:
   void worker();
   CommandResult apply(const Command& c);
-  void start_episode();   // reset env and agent, record observation 0
+  void start_episode();  // reset env and agent, record observation 0
   StepResult step_once(const StepChoice& choice);
   void finish_if_over();
   SessionStatus status_locked() const;

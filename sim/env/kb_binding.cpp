@@ -16,7 +16,8 @@ KbBinding KbBinding::live(std::shared_ptr<core::KbStore> store,
   KbBinding b;
   b.reader = core::KbReader::live(std::move(retriever));
   if (store)
-    b.sink = [store = std::move(store), report = std::move(report)](std::vector<core::KbEntry> entries) {
+    b.sink = [store = std::move(store),
+              report = std::move(report)](std::vector<core::KbEntry> entries) {
       auto ids = store->insert_batch(entries);
       if (report) report(ids);
     };

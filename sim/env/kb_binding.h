@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/kb/kb_result.h"
 #include "core/kb/kb_reader.h"
+#include "core/kb/kb_result.h"
 
 namespace cogddn::core {
 class KbStore;

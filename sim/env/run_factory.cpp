@@ -17,7 +17,8 @@ core::Result<std::shared_ptr<RunFactory>> RunFactory::create(const RunFactorySpe
   const auto& table = core::CategoryTable::builtin();
   MeshLibrarySpec mesh_spec;
   mesh_spec.use_models = spec.mesh_models;
-  f->meshes_ = spec.mesh_models ? MeshLibrary::load(mesh_spec, table) : MeshLibrary::primitives_only(table);
+  f->meshes_ =
+      spec.mesh_models ? MeshLibrary::load(mesh_spec, table) : MeshLibrary::primitives_only(table);
   return f;
 }
 
@@ -35,7 +36,8 @@ core::Result<World> RunFactory::world(const std::string& house_ref) {
   return std::move(w).value();
 }
 
-core::Result<World> RunFactory::world_from_json(const core::Json& house, const std::string& source) {
+core::Result<World> RunFactory::world_from_json(const core::Json& house,
+                                                const std::string& source) {
   auto h = parse_house(house, source, assets_);
   if (!h) return h.error();
   return make_world(std::move(h).value(), assets_);
@@ -62,7 +64,8 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
   spec.max_steps = request.max_steps;
   spec.goal_categories = request.goals;
   for (const std::string& g : spec.goal_categories)
-    if (!core::CategoryTable::builtin().find(g)) return core::Error{"goals", "unknown category \"" + g + "\""};
+    if (!core::CategoryTable::builtin().find(g))
+      return core::Error{"goals", "unknown category \"" + g + "\""};
   if (spec.goal_categories.empty()) {
     auto matcher = core::shared_matcher(request.agent.train_instructions);
     if (!matcher) return matcher.error();

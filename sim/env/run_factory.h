@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/env/kb_binding.h"
 #include "core/runtime/agent_config.h"
 #include "core/session/session.h"
+#include "sim/env/kb_binding.h"
 #include "sim/env/world.h"
 
 namespace cogddn::sim {
@@ -22,7 +22,7 @@ namespace cogddn::sim {
 struct RunRequest {
   std::string house = "gen:0";  // "gen:17", a file, "b.jsonl.gz#3"
   std::string demand;
-  std::vector<std::string> goals;  // empty: looked up in the demand sets, else inferred
+  std::vector<std::string> goals;   // empty: looked up in the demand sets, else inferred
   std::optional<core::Pose> start;  // empty: the house's start, else a sampled pose
   int max_steps = core::kDefaultMaxSteps;
   uint64_t seed = 0;
@@ -38,8 +38,8 @@ struct PreparedRun {
 };
 
 struct RunFactorySpec {
-  std::string asset_db;      // ProcTHOR's asset-database.json, optional
-  bool mesh_models = true;   // false: primitives only (faster start-up)
+  std::string asset_db;     // ProcTHOR's asset-database.json, optional
+  bool mesh_models = true;  // false: primitives only (faster start-up)
   CameraSpec camera;
   bool single_threaded_gl = false;
   size_t cached_worlds = 8;  // houses kept built for reuse
@@ -57,7 +57,8 @@ class RunFactory {
   core::Result<World> world(const std::string& house_ref);
   // A world for a house given inline (the HTTP API's {"procthor": {...}}).
   core::Result<World> world_from_json(const core::Json& house, const std::string& source);
-  core::Result<PreparedRun> prepare_in(const World& world, const RunRequest& request, const KbBinding& kb);
+  core::Result<PreparedRun> prepare_in(const World& world, const RunRequest& request,
+                                       const KbBinding& kb);
 
   const AssetResolver& assets() const { return assets_; }
   std::shared_ptr<const MeshLibrary> meshes() const { return meshes_; }

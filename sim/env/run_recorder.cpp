@@ -16,8 +16,10 @@ core::Json episode_json(const core::EpisodeSpec& spec, bool goals_inferred) {
           {"episode_id", spec.id}};
 }
 
-core::Json run_header(const core::EpisodeSpec& spec, bool goals_inferred, const core::AgentConfig& config) {
-  return {{"episode", episode_json(spec, goals_inferred)}, {"config", core::agent_config_to_json(config)}};
+core::Json run_header(const core::EpisodeSpec& spec, bool goals_inferred,
+                      const core::AgentConfig& config) {
+  return {{"episode", episode_json(spec, goals_inferred)},
+          {"config", core::agent_config_to_json(config)}};
 }
 
 core::Result<std::unique_ptr<RunRecorder>> RunRecorder::create(const std::string& dir,
@@ -42,7 +44,8 @@ core::Status RunRecorder::record(const core::StepRecord& r) {
   return writer_->write_step(r);
 }
 
-core::Status RunRecorder::finish(const std::vector<std::string>& goal_categories, const core::Json& outcome) {
+core::Status RunRecorder::finish(const std::vector<std::string>& goal_categories,
+                                 const core::Json& outcome) {
   if (house_)
     if (auto st = core::write_png(trajectory_topdown(*house_, trajectory_, goal_categories),
                                   writer_->dir() + "/topdown.png");

@@ -20,7 +20,8 @@ namespace cogddn::sim {
 // run.json's "episode": what was run, as every run directory and the HTTP API state it.
 core::Json episode_json(const core::EpisodeSpec& spec, bool goals_inferred);
 // run.json's header: {"episode": ..., "config": ...}; callers add their own fields.
-core::Json run_header(const core::EpisodeSpec& spec, bool goals_inferred, const core::AgentConfig& config);
+core::Json run_header(const core::EpisodeSpec& spec, bool goals_inferred,
+                      const core::AgentConfig& config);
 
 class RunRecorder {
  public:

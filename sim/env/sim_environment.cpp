@@ -6,9 +6,13 @@
 
 namespace cogddn::sim {
 
-SimEnvironment::SimEnvironment(std::shared_ptr<const House> house, std::shared_ptr<const Occupancy> occupancy,
+SimEnvironment::SimEnvironment(std::shared_ptr<const House> house,
+                               std::shared_ptr<const Occupancy> occupancy,
                                std::unique_ptr<Renderer> renderer, core::AgentSpec agent)
-    : house_(std::move(house)), occupancy_(std::move(occupancy)), renderer_(std::move(renderer)), agent_(agent) {}
+    : house_(std::move(house)),
+      occupancy_(std::move(occupancy)),
+      renderer_(std::move(renderer)),
+      agent_(agent) {}
 
 void SimEnvironment::reset(const core::Pose& start) {
   pose_ = start;

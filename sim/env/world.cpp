@@ -24,7 +24,8 @@ core::Result<World> load_world(const std::string& house_ref, const AssetResolver
   return make_world(std::move(house).value(), assets, agent);
 }
 
-core::Result<std::unique_ptr<SimEnvironment>> make_environment(const World& world, const RenderSetup& setup,
+core::Result<std::unique_ptr<SimEnvironment>> make_environment(const World& world,
+                                                               const RenderSetup& setup,
                                                                const core::AgentSpec& agent) {
   auto context = OsMesaContext::create(setup.gl);
   if (!context) return context.error();
@@ -34,7 +35,8 @@ core::Result<std::unique_ptr<SimEnvironment>> make_environment(const World& worl
   };
   auto renderer = Renderer::create(*world.house, lookup, *context, setup.camera);
   if (!renderer) return renderer.error().within(world.house->source);
-  return std::make_unique<SimEnvironment>(world.house, world.occupancy, std::move(renderer).value(), agent);
+  return std::make_unique<SimEnvironment>(world.house, world.occupancy, std::move(renderer).value(),
+                                          agent);
 }
 
 core::Result<core::Pose> default_start(const World& world, uint64_t seed) {

@@ -34,7 +34,8 @@ struct RenderSetup {
 };
 
 // An environment on its own headless GL context (one per session or evaluation worker).
-core::Result<std::unique_ptr<SimEnvironment>> make_environment(const World& world, const RenderSetup& setup,
+core::Result<std::unique_ptr<SimEnvironment>> make_environment(const World& world,
+                                                               const RenderSetup& setup,
                                                                const core::AgentSpec& agent = {});
 
 // The start pose a run uses when none is given: the house's metadata.agent pose when it is

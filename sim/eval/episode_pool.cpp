@@ -35,9 +35,9 @@ core::EpisodeResult episode_result(const core::EvalEpisode& e, const core::Episo
   return r;
 }
 
-core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& episodes, const PoolSpec& spec,
-                                         WorldCache& worlds, const EpisodeSink& sink,
-                                         const std::atomic<bool>& cancel) {
+core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& episodes,
+                                         const PoolSpec& spec, WorldCache& worlds,
+                                         const EpisodeSink& sink, const std::atomic<bool>& cancel) {
   // Houses in order of their first episode; each is one unit of work.
   std::vector<std::vector<const core::EvalEpisode*>> groups;
   std::map<std::string, size_t> group_of;
@@ -92,7 +92,8 @@ core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& e
         auto agent = core::make_agent(spec.agent, ctx);
         if (!agent) return fail(agent.error().within(e->spec.id));
         const auto t_run = core::SteadyClock::now();
-        core::EpisodeOutcome out = core::run_episode(env, **agent, *world->oracle, e->spec, e->seed);
+        core::EpisodeOutcome out =
+            core::run_episode(env, **agent, *world->oracle, e->spec, e->seed);
         const double run_ms = core::ms_since(t_run);
         {
           std::lock_guard lock(mu);

@@ -40,7 +40,8 @@ struct PoolStats {
 };
 
 // Called on a worker thread for every finished episode, with the entries it wrote.
-using EpisodeSink = std::function<void(core::EpisodeResult result, std::vector<core::KbEntry> writes)>;
+using EpisodeSink =
+    std::function<void(core::EpisodeResult result, std::vector<core::KbEntry> writes)>;
 
 // The result line of episode `e` from its outcome (metrics, failure reason, usage, modality).
 core::EpisodeResult episode_result(const core::EvalEpisode& e, const core::EpisodeOutcome& out);
@@ -48,8 +49,8 @@ core::EpisodeResult episode_result(const core::EvalEpisode& e, const core::Episo
 // Runs `episodes` (any order; grouped by house internally). Stops taking new episodes once
 // `cancel` is set; the episodes in flight finish and are reported. Errors: a GL context or
 // renderer that cannot be made, an agent that cannot be built (e.g. bad training data).
-core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& episodes, const PoolSpec& spec,
-                                         WorldCache& worlds, const EpisodeSink& sink,
-                                         const std::atomic<bool>& cancel);
+core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& episodes,
+                                         const PoolSpec& spec, WorldCache& worlds,
+                                         const EpisodeSink& sink, const std::atomic<bool>& cancel);
 
 }  // namespace cogddn::sim

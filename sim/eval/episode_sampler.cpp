@@ -34,8 +34,8 @@ struct Draw {
   std::optional<core::Error> error;
 };
 
-Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, WorldCache& worlds, uint64_t cell_seed,
-                  int k) {
+Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, WorldCache& worlds,
+                  uint64_t cell_seed, int k) {
   Draw out;
   core::Rng rng(core::derive_seed(cell_seed, uint64_t(k)));
   const auto& houses = *spec.houses;
@@ -48,7 +48,8 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
       return out;
     }
     std::set<std::string> present;
-    for (const core::GoalObject& g : world->oracle->objects_of(index.categories)) present.insert(g.category);
+    for (const core::GoalObject& g : world->oracle->objects_of(index.categories))
+      present.insert(g.category);
     if (present.empty()) {
       out.rejected.no_category++;
       continue;
@@ -62,7 +63,8 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
       out.rejected.unsolvable++;
       continue;
     }
-    const LatticePlan plan = world->oracle->expert_lattice_plan(starts->front(), instruction.categories);
+    const LatticePlan plan =
+        world->oracle->expert_lattice_plan(starts->front(), instruction.categories);
     if (!plan.reached) {
       out.rejected.unsolvable++;
       continue;
@@ -84,16 +86,18 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
     out.accepted = true;
     return out;
   }
-  out.error = core::Error{episode_id(spec.cell, spec.round, k),
-                          "no solvable episode in " + std::to_string(spec.max_draws_per_episode) +
-                              " draws: do the split's houses hold the categories its instructions ask for?"};
+  out.error = core::Error{
+      episode_id(spec.cell, spec.round, k),
+      "no solvable episode in " + std::to_string(spec.max_draws_per_episode) +
+          " draws: do the split's houses hold the categories its instructions ask for?"};
   return out;
 }
 
 }  // namespace
 
 uint64_t cell_stream_seed(uint64_t seed, const std::string& cell, int round) {
-  return core::derive_seed(core::derive_seed(seed, core::hash_string("episodes:" + cell)), uint64_t(round - 1));
+  return core::derive_seed(core::derive_seed(seed, core::hash_string("episodes:" + cell)),
+                           uint64_t(round - 1));
 }
 
 std::string episode_id(const std::string& cell, int round, int k) {
@@ -103,7 +107,8 @@ std::string episode_id(const std::string& cell, int round, int k) {
 }
 
 core::Result<CellDraws> sample_cell(const CellSampling& spec, WorldCache& worlds) {
-  if (!spec.houses || spec.houses->empty()) return core::Error{spec.cell, "the scene split has no houses"};
+  if (!spec.houses || spec.houses->empty())
+    return core::Error{spec.cell, "the scene split has no houses"};
   if (!spec.instructions || spec.instructions->empty())
     return core::Error{spec.cell, "the instruction split has no instructions"};
   if (spec.count < 0) return core::Error{spec.cell, "negative episode count"};

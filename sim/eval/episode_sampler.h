@@ -22,10 +22,10 @@ namespace cogddn::sim {
 struct CellSampling {
   std::string cell;  // "seen-unseen"
   int round = 1;
-  int count = 0;              // episodes to draw
-  int64_t first_index = 0;    // index of the cell's first episode in the evaluation
-  uint64_t seed = 0;          // the evaluation's seed
-  const std::vector<std::string>* houses = nullptr;   // the scene split
+  int count = 0;            // episodes to draw
+  int64_t first_index = 0;  // index of the cell's first episode in the evaluation
+  uint64_t seed = 0;        // the evaluation's seed
+  const std::vector<std::string>* houses = nullptr;    // the scene split
   const core::InstructionSet* instructions = nullptr;  // the instruction split
   int max_steps = 100;
   int max_draws_per_episode = 1000;

@@ -10,12 +10,15 @@ namespace cogddn::sim {
 std::vector<std::string> eval_cells(const EvalConfig& config) {
   if (config.cells.empty()) return core::all_cells();
   std::vector<std::string> out = config.cells;
-  std::sort(out.begin(), out.end(),
-            [](const std::string& a, const std::string& b) { return core::cell_position(a) < core::cell_position(b); });
+  std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) {
+    return core::cell_position(a) < core::cell_position(b);
+  });
   return out;
 }
 
-int eval_rounds(const EvalConfig& config) { return std::max(1, config.reflection_rounds); }
+int eval_rounds(const EvalConfig& config) {
+  return std::max(1, config.reflection_rounds);
+}
 
 std::string instruction_spec(const EvalConfig& config, bool unseen) {
   const std::string& s = unseen ? config.unseen_instructions : config.seen_instructions;
@@ -41,7 +44,8 @@ std::string eval_label(const EvalConfig& config) {
   if (!a.reflection) changes.push_back("without reflection");
   if (a.memory == core::MemoryMode::Map) changes.push_back("memory map");
   if (a.oracle_matcher) changes.push_back("oracle matcher");
-  if (a.perception.mode == core::PerceptionSpec::Mode::Oracle) changes.push_back("oracle perception");
+  if (a.perception.mode == core::PerceptionSpec::Mode::Oracle)
+    changes.push_back("oracle perception");
   for (size_t i = 0; i < changes.size(); ++i) out += (i ? ", " : " ") + changes[i];
   return out;
 }
@@ -49,39 +53,51 @@ std::string eval_label(const EvalConfig& config) {
 core::Status validate_eval_config(const EvalConfig& c) {
   using core::Error;
   if (c.episodes_per_cell < 1 || c.episodes_per_cell > 1000000)
-    return Error{"episodes_per_cell", "must be between 1 and 1000000 (got " + std::to_string(c.episodes_per_cell) + ")"};
-  if (c.jobs < 1 || c.jobs > 256) return Error{"jobs", "must be between 1 and 256 (got " + std::to_string(c.jobs) + ")"};
-  if (c.shard_count < 1) return Error{"shard_count", "must be at least 1 (got " + std::to_string(c.shard_count) + ")"};
+    return Error{"episodes_per_cell",
+                 "must be between 1 and 1000000 (got " + std::to_string(c.episodes_per_cell) + ")"};
+  if (c.jobs < 1 || c.jobs > 256)
+    return Error{"jobs", "must be between 1 and 256 (got " + std::to_string(c.jobs) + ")"};
+  if (c.shard_count < 1)
+    return Error{"shard_count", "must be at least 1 (got " + std::to_string(c.shard_count) + ")"};
   if (c.shard_index < 0 || c.shard_index >= c.shard_count)
     return Error{"shard_index", "must be in 0.." + std::to_string(c.shard_count - 1) + " (got " +
                                     std::to_string(c.shard_index) + ")"};
   if (c.reflection_rounds < 0 || c.reflection_rounds > 1000)
-    return Error{"reflection_rounds", "must be between 0 and 1000 (got " + std::to_string(c.reflection_rounds) + ")"};
+    return Error{"reflection_rounds",
+                 "must be between 0 and 1000 (got " + std::to_string(c.reflection_rounds) + ")"};
   if (c.reflection_rounds > 1 && c.shard_count > 1)
     return Error{"reflection_rounds",
-                 "a round reads what every episode of the round before wrote, so reflection rounds cannot be "
+                 "a round reads what every episode of the round before wrote, so reflection rounds "
+                 "cannot be "
                  "sharded: run them with --shard 0/1"};
   if (c.max_steps < 1 || c.max_steps > 10000)
-    return Error{"max_steps", "must be between 1 and 10000 (got " + std::to_string(c.max_steps) + ")"};
+    return Error{"max_steps",
+                 "must be between 1 and 10000 (got " + std::to_string(c.max_steps) + ")"};
   for (size_t i = 0; i < c.cells.size(); ++i) {
     if (core::cell_position(c.cells[i]) < 0)
       return Error{"cells[" + std::to_string(i) + "]",
-                   "unknown cell \"" + c.cells[i] + "\" (seen-seen, seen-unseen, unseen-seen or unseen-unseen)"};
+                   "unknown cell \"" + c.cells[i] +
+                       "\" (seen-seen, seen-unseen, unseen-seen or unseen-unseen)"};
     for (size_t j = 0; j < i; ++j)
-      if (c.cells[j] == c.cells[i]) return Error{"cells[" + std::to_string(i) + "]", "\"" + c.cells[i] + "\" twice"};
+      if (c.cells[j] == c.cells[i])
+        return Error{"cells[" + std::to_string(i) + "]", "\"" + c.cells[i] + "\" twice"};
   }
   if (c.episodes_file.empty()) {
     bool seen = false, unseen = false;
-    for (const std::string& cell : eval_cells(c)) (cell.rfind("seen-", 0) == 0 ? seen : unseen) = true;
+    for (const std::string& cell : eval_cells(c))
+      (cell.rfind("seen-", 0) == 0 ? seen : unseen) = true;
     if (seen && c.seen_scenes.empty()) return Error{"seen_scenes", "must not be empty"};
     if (unseen && c.unseen_scenes.empty()) return Error{"unseen_scenes", "must not be empty"};
   }
-  if (c.resume && c.out_dir.empty()) return Error{"resume", "needs out_dir (the results to continue)"};
+  if (c.resume && c.out_dir.empty())
+    return Error{"resume", "needs out_dir (the results to continue)"};
   if (!c.episodes_file.empty() && c.episodes_file == c.episodes_out)
     return Error{"episodes_out", "must differ from episodes_file"};
   if (c.agent.agent != "cogddn" && c.agent.agent != "random" && c.agent.agent != "oracle")
-    return Error{"agent.agent", "unknown agent \"" + c.agent.agent + "\" (cogddn, random or oracle)"};
-  if (auto ok = core::validate(c.agent.perception); !ok) return ok.error().within("agent.perception");
+    return Error{"agent.agent",
+                 "unknown agent \"" + c.agent.agent + "\" (cogddn, random or oracle)"};
+  if (auto ok = core::validate(c.agent.perception); !ok)
+    return ok.error().within("agent.perception");
   return core::Ok{};
 }
 

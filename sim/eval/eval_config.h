@@ -15,17 +15,19 @@
 namespace cogddn::sim {
 
 struct EvalConfig {
-  core::AgentConfig agent;                   // core/runtime/agent_config.h
-  std::string seen_scenes = "gen:0-199";     // seed range, a folder of ProcTHOR .json, or a .jsonl[.gz]
+  core::AgentConfig agent;  // core/runtime/agent_config.h
+  std::string seen_scenes =
+      "gen:0-199";  // seed range, a folder of ProcTHOR .json, or a .jsonl[.gz]
   std::string unseen_scenes = "gen:100000-100199";
-  std::string seen_instructions;             // "" = <assets>/demands.json:seen
-  std::string unseen_instructions;           // "" = <assets>/demands.json:unseen
-  std::vector<std::string> cells;            // empty = all four: seen-seen, seen-unseen, unseen-seen, unseen-unseen
+  std::string seen_instructions;    // "" = <assets>/demands.json:seen
+  std::string unseen_instructions;  // "" = <assets>/demands.json:unseen
+  std::vector<std::string>
+      cells;  // empty = all four: seen-seen, seen-unseen, unseen-seen, unseen-unseen
   int episodes_per_cell = 50;
   int jobs = 1;
   uint64_t seed = 0;
-  std::string kb_path;      // "" = no knowledge base (kb_use must then be none or the KB is empty)
-  int reflection_rounds = 0;  // 0: a plain evaluation
+  std::string kb_path;  // "" = no knowledge base (kb_use must then be none or the KB is empty)
+  int reflection_rounds = 0;                // 0: a plain evaluation
   std::string episodes_file, episodes_out;  // paired comparisons
   int shard_index = 0, shard_count = 1;
   std::string out_dir;  // results.jsonl, summary.json/.md/.csv

@@ -36,10 +36,12 @@ KbWritesLog::~KbWritesLog() {
   if (file_) std::fclose(file_);
 }
 
-core::Status KbWritesLog::append(int64_t index, int round, const std::vector<core::KbEntry>& entries) {
+core::Status KbWritesLog::append(int64_t index, int round,
+                                 const std::vector<core::KbEntry>& entries) {
   core::Json list = core::Json::array();
   for (const core::KbEntry& e : entries) list.push_back(core::kb_entry_to_json(e));
-  const std::string line = core::Json{{"index", index}, {"round", round}, {"entries", list}}.dump() + "\n";
+  const std::string line =
+      core::Json{{"index", index}, {"round", round}, {"entries", list}}.dump() + "\n";
   std::lock_guard lock(mu_);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     return core::Error{path_, "cannot append"};
@@ -81,7 +83,8 @@ core::Result<WritesByEpisode> read_kb_writes(const std::string& path) {
   return out;
 }
 
-core::Result<std::unique_ptr<core::KbStore>> open_eval_kb(const std::string& source, const std::string& target) {
+core::Result<std::unique_ptr<core::KbStore>> open_eval_kb(const std::string& source,
+                                                          const std::string& target) {
   std::error_code ec;
   if (!source.empty()) {
     if (auto s = core::copy_kb_file(source, target); !s) return s.error();
@@ -107,7 +110,8 @@ core::Status merge_logged_writes(core::KbStore& store, const WritesByEpisode& wr
   return core::Ok{};
 }
 
-core::Result<core::KbSnapshot> snapshot_for_round(const std::string& source, const WritesByEpisode& writes, int round,
+core::Result<core::KbSnapshot> snapshot_for_round(const std::string& source,
+                                                  const WritesByEpisode& writes, int round,
                                                   const std::string& scratch_path) {
   auto store = open_eval_kb(source, scratch_path);
   if (!store) return store.error();

@@ -44,7 +44,8 @@ class KbWritesLog {
 core::Result<WritesByEpisode> read_kb_writes(const std::string& path);
 
 // The evaluation's own base at `target`: a copy of `source` ("" = an empty base).
-core::Result<std::unique_ptr<core::KbStore>> open_eval_kb(const std::string& source, const std::string& target);
+core::Result<std::unique_ptr<core::KbStore>> open_eval_kb(const std::string& source,
+                                                          const std::string& target);
 
 // Merges the writes of the episodes in `indices` (those that have any) in episode order.
 core::Status merge_logged_writes(core::KbStore& store, const WritesByEpisode& writes,
@@ -52,7 +53,8 @@ core::Status merge_logged_writes(core::KbStore& store, const WritesByEpisode& wr
 
 // The snapshot round `round` read: the source plus the logged writes of earlier rounds,
 // rebuilt in `scratch_path` (for replays of later rounds).
-core::Result<core::KbSnapshot> snapshot_for_round(const std::string& source, const WritesByEpisode& writes, int round,
+core::Result<core::KbSnapshot> snapshot_for_round(const std::string& source,
+                                                  const WritesByEpisode& writes, int round,
                                                   const std::string& scratch_path);
 
 }  // namespace cogddn::sim

@@ -12,7 +12,8 @@ namespace {
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225), kWhite(255, 255, 255);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, cv::Scalar colour = kInk, int thickness = 1) {
+void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, cv::Scalar colour = kInk,
+          int thickness = 1) {
   cv::putText(img, s, at, kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
@@ -25,7 +26,8 @@ core::Image to_image(const cv::Mat& bgr) {
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   core::Image out(rgb.cols, rgb.rows, 3);
-  for (int y = 0; y < rgb.rows; ++y) std::copy_n(rgb.ptr<uint8_t>(y), size_t(rgb.cols) * 3, out.at(0, y));
+  for (int y = 0; y < rgb.rows; ++y)
+    std::copy_n(rgb.ptr<uint8_t>(y), size_t(rgb.cols) * 3, out.at(0, y));
   return out;
 }
 
@@ -37,7 +39,8 @@ std::string percent_label(double v) {
 
 }  // namespace
 
-core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds, const std::string& title) {
+core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds,
+                                   const std::string& title) {
   const int width = 760, height = 480, left = 70, right = 150, top = 50, bottom = 60;
   cv::Mat img(height, width, CV_8UC3, kWhite);
   const int plot_w = width - left - right, plot_h = height - top - bottom;
@@ -49,10 +52,13 @@ core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds
     for (const core::Rate* rate : {&r.overall.nsr, &r.overall.spl, &r.overall.ssr})
       y_max = std::max(y_max, 100.0 * rate->ci.hi);
   y_max = std::min(100.0, std::ceil(y_max / 10.0) * 10.0);
-  auto y_of = [&](double percent) { return top + int(std::lround(plot_h * (1.0 - percent / y_max))); };
+  auto y_of = [&](double percent) {
+    return top + int(std::lround(plot_h * (1.0 - percent / y_max)));
+  };
   const size_t n = std::max<size_t>(rounds.size(), 1);
   auto x_of = [&](size_t i) {
-    return n == 1 ? left + plot_w / 2 : left + int(std::lround(double(plot_w) * double(i) / double(n - 1)));
+    return n == 1 ? left + plot_w / 2
+                  : left + int(std::lround(double(plot_w) * double(i) / double(n - 1)));
   };
 
   for (double v = 0; v <= y_max + 1e-9; v += 10) {
@@ -91,7 +97,8 @@ core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds
     if (points.size() > 1) cv::polylines(img, points, false, s.colour, 2, cv::LINE_AA);
     for (const cv::Point& p : points) cv::circle(img, p, 4, s.colour, cv::FILLED, cv::LINE_AA);
     const int ly = top + 20 + int(k) * 26;
-    cv::line(img, {left + plot_w + 20, ly - 5}, {left + plot_w + 50, ly - 5}, s.colour, 2, cv::LINE_AA);
+    cv::line(img, {left + plot_w + 20, ly - 5}, {left + plot_w + 50, ly - 5}, s.colour, 2,
+             cv::LINE_AA);
     std::string label = s.name;
     if (!rounds.empty()) {
       char buf[32];
@@ -118,7 +125,9 @@ core::Image plot_category_success(const std::map<std::string, core::MetricBlock>
   const int plot_w = width - left - right;
   cv::Mat img(height, width, CV_8UC3, kWhite);
   text(img, title.empty() ? "NSR per goal category" : title, {10, 28}, 0.6);
-  auto x_of = [&](double fraction) { return left + int(std::lround(plot_w * std::clamp(fraction, 0.0, 1.0))); };
+  auto x_of = [&](double fraction) {
+    return left + int(std::lround(plot_w * std::clamp(fraction, 0.0, 1.0)));
+  };
   for (int v = 0; v <= 100; v += 20) {
     cv::line(img, {x_of(v / 100.0), top - 4}, {x_of(v / 100.0), height - bottom}, kGrid, 1);
     const std::string l = percent_label(v);
@@ -128,8 +137,10 @@ core::Image plot_category_success(const std::map<std::string, core::MetricBlock>
     const core::MetricBlock& b = *items[i].second;
     const int y = top + int(i) * row_h;
     text(img, items[i].first, {left - 10 - text_width(items[i].first, 0.45), y + 15}, 0.45);
-    cv::rectangle(img, {left, y + 3}, {x_of(b.nsr.value), y + row_h - 3}, cv::Scalar(180, 110, 30), cv::FILLED);
-    cv::line(img, {x_of(b.nsr.ci.lo), y + row_h / 2}, {x_of(b.nsr.ci.hi), y + row_h / 2}, kInk, 1, cv::LINE_AA);
+    cv::rectangle(img, {left, y + 3}, {x_of(b.nsr.value), y + row_h - 3}, cv::Scalar(180, 110, 30),
+                  cv::FILLED);
+    cv::line(img, {x_of(b.nsr.ci.lo), y + row_h / 2}, {x_of(b.nsr.ci.hi), y + row_h / 2}, kInk, 1,
+             cv::LINE_AA);
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.0f%% of %ld", 100.0 * b.nsr.value, b.episodes);
     text(img, buf, {left + plot_w + 8, y + 15}, 0.4);

@@ -13,7 +13,8 @@
 namespace cogddn::sim {
 
 // Three curves over the rounds, in percent, with interval bars. One round gives one point each.
-core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds, const std::string& title);
+core::Image plot_reflection_rounds(const std::vector<core::RoundMetrics>& rounds,
+                                   const std::string& title);
 
 // Horizontal bars: NSR per category (with intervals and episode counts), most frequent
 // categories first, at most `max_categories` of them.

@@ -43,8 +43,10 @@ const SourceRevision& source_revision() {
     const auto root = std::filesystem::path(core::assets_dir()).parent_path();
     if (!std::filesystem::exists(root / ".git", ec)) return r;
     const std::string git = "git -C " + shell_quote(root.string());
-    if (auto head = command_output(git + " rev-parse HEAD"); head && head->size() >= 7) r.commit = *head;
-    if (auto status = command_output(git + " status --porcelain --untracked-files=no")) r.dirty = !status->empty();
+    if (auto head = command_output(git + " rev-parse HEAD"); head && head->size() >= 7)
+      r.commit = *head;
+    if (auto status = command_output(git + " status --porcelain --untracked-files=no"))
+      r.dirty = !status->empty();
     return r;
   }();
   return rev;

@@ -34,7 +34,8 @@ core::Result<EvalDir> read_eval_dir(const std::string& dir) {
   } else if (out.summary.is_object() && out.summary.contains("provenance")) {
     config = out.summary["provenance"].value("config", core::Json());
   }
-  if (!config.is_object()) return core::Error{dir, "holds neither eval.json nor a summary.json with the configuration"};
+  if (!config.is_object())
+    return core::Error{dir, "holds neither eval.json nor a summary.json with the configuration"};
   auto c = eval_config_from_json(core::JsonView(config, "config"));
   if (!c) return c.error().within(dir);
   out.config = std::move(c).value();
@@ -60,7 +61,9 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
   const core::EvalEpisode* episode = nullptr;
   for (const core::EvalEpisode& e : eval.episodes)
     if (e.spec.id == episode_id) episode = &e;
-  if (!episode) return core::Error{eval.dir, "no episode \"" + episode_id + "\" (ids look like seen-unseen/0042)"};
+  if (!episode)
+    return core::Error{eval.dir,
+                       "no episode \"" + episode_id + "\" (ids look like seen-unseen/0042)"};
   ReplayOutcome out;
   for (const core::EpisodeResult& r : eval.results)
     if (r.episode.index == episode->index) out.recorded = r;
@@ -68,7 +71,9 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
   // The snapshot the episode's round read: the source base plus earlier rounds' writes.
   auto writes = read_kb_writes(eval.dir + "/kb_writes.jsonl");
   if (!writes) return writes.error();
-  const std::string scratch = (fs::temp_directory_path() / ("cogddn-replay-" + std::to_string(::getpid()) + ".sqlite")).string();
+  const std::string scratch =
+      (fs::temp_directory_path() / ("cogddn-replay-" + std::to_string(::getpid()) + ".sqlite"))
+          .string();
   auto kb = snapshot_for_round(eval.config.kb_path, *writes, episode->round, scratch);
   std::error_code ec;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(scratch + suffix, ec);
@@ -107,16 +112,19 @@ core::Result<ReplayOutcome> replay_episode(const EvalDir& eval, const std::strin
     if (auto s = rec.record(r); !s && !write_error) write_error = s.error();
     return !write_error;
   };
-  core::EpisodeOutcome run = core::run_episode(*prepared->parts.env, *prepared->parts.agent, *world->oracle,
-                                               prepared->parts.spec, episode->seed, on_step);
+  core::EpisodeOutcome run =
+      core::run_episode(*prepared->parts.env, *prepared->parts.agent, *world->oracle,
+                        prepared->parts.spec, episode->seed, on_step);
   if (write_error) return *write_error;
 
   out.result = episode_result(*episode, run);
   const core::EpisodeResult& r = out.result;
   if (out.recorded)
-    out.matches_recorded = out.recorded->steps == r.steps && out.recorded->navigation_success == r.navigation_success &&
+    out.matches_recorded = out.recorded->steps == r.steps &&
+                           out.recorded->navigation_success == r.navigation_success &&
                            out.recorded->selection_success == r.selection_success &&
-                           out.recorded->path_length_m == r.path_length_m && out.recorded->failure == r.failure;
+                           out.recorded->path_length_m == r.path_length_m &&
+                           out.recorded->failure == r.failure;
   const core::Json outcome = {{"outcome",
                                {{"steps", r.steps},
                                 {"nsr", r.navigation_success},

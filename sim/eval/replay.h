@@ -19,9 +19,9 @@ namespace cogddn::sim {
 struct EvalDir {
   std::string dir;
   EvalConfig config;
-  std::vector<core::EpisodeResult> results;   // in episode order
-  std::vector<core::EvalEpisode> episodes;    // from episodes.json when present, else the results'
-  core::Json summary;                          // summary.json; null when missing
+  std::vector<core::EpisodeResult> results;  // in episode order
+  std::vector<core::EvalEpisode> episodes;   // from episodes.json when present, else the results'
+  core::Json summary;                        // summary.json; null when missing
 };
 
 // Reads eval.json (or summary.json's configuration), results.jsonl and episodes.json.

@@ -34,16 +34,20 @@ std::string slug(const std::string& id) {
 }
 
 // Failures to show: one of each reason first, then more in episode order.
-std::vector<const core::EpisodeResult*> pick_failures(const std::vector<core::EpisodeResult>& results, int count) {
+std::vector<const core::EpisodeResult*> pick_failures(
+    const std::vector<core::EpisodeResult>& results, int count) {
   std::vector<const core::EpisodeResult*> out;
   std::set<std::string> reasons;
   for (const core::EpisodeResult& r : results)
-    if (!r.navigation_success && int(out.size()) < count && reasons.insert(r.failure).second) out.push_back(&r);
-  for (const core::EpisodeResult& r : results)
-    if (!r.navigation_success && int(out.size()) < count && std::find(out.begin(), out.end(), &r) == out.end())
+    if (!r.navigation_success && int(out.size()) < count && reasons.insert(r.failure).second)
       out.push_back(&r);
-  std::sort(out.begin(), out.end(),
-            [](const core::EpisodeResult* a, const core::EpisodeResult* b) { return a->episode.index < b->episode.index; });
+  for (const core::EpisodeResult& r : results)
+    if (!r.navigation_success && int(out.size()) < count &&
+        std::find(out.begin(), out.end(), &r) == out.end())
+      out.push_back(&r);
+  std::sort(out.begin(), out.end(), [](const core::EpisodeResult* a, const core::EpisodeResult* b) {
+    return a->episode.index < b->episode.index;
+  });
   return out;
 }
 
@@ -78,12 +82,15 @@ core::Result<std::string> failure_section(const EvalDir& eval, const core::Episo
                        (rec.action ? std::string(core::action_name(*rec.action)) : "-"));
   }
   if (!tiles.empty())
-    if (auto s = core::write_png(tile_images(tiles, int(tiles.size()), captions), dir + "/strip.png"); !s)
+    if (auto s =
+            core::write_png(tile_images(tiles, int(tiles.size()), captions), dir + "/strip.png");
+        !s)
       return s.error();
   char line[256];
-  std::snprintf(line, sizeof line, "%d steps, path %.2f m, shortest %.2f m, nearest goal at the end %.2f m",
-                replay->result.steps, replay->result.path_length_m, replay->result.shortest_length_m,
-                replay->result.nearest_goal_m);
+  std::snprintf(line, sizeof line,
+                "%d steps, path %.2f m, shortest %.2f m, nearest goal at the end %.2f m",
+                replay->result.steps, replay->result.path_length_m,
+                replay->result.shortest_length_m, replay->result.nearest_goal_m);
   std::string md = "### " + r.episode.spec.id + ": " + r.failure + "\n\n";
   md += "House `" + r.episode.spec.house + "`, demand \"" + r.episode.spec.demand + "\", goals " +
         join(r.episode.spec.goal_categories) + ". " + line + ".";
@@ -114,11 +121,13 @@ core::Result<std::string> write_report(const std::string& run_dir, const std::st
       if (row.value("applicable", false) && (chosen.empty() || row.value("key", "") == "cogddn"))
         chosen = row.value("dir", "");
     if (chosen.empty()) return core::Error{run_dir, "the table has no row that ran"};
-    detail_dir = fs::exists(chosen) ? chosen : run_dir + "/rows/" + fs::path(chosen).filename().string();
+    detail_dir =
+        fs::exists(chosen) ? chosen : run_dir + "/rows/" + fs::path(chosen).filename().string();
   }
   auto eval = read_eval_dir(detail_dir);
   if (!eval) return eval.error();
-  if (eval->results.empty()) return core::Error{detail_dir + "/results.jsonl", "no results to report"};
+  if (eval->results.empty())
+    return core::Error{detail_dir + "/results.jsonl", "no results to report"};
   const core::EvalMetrics m = core::aggregate(eval->results);
   SummaryInputs in;
   in.config = eval->config;
@@ -130,26 +139,36 @@ core::Result<std::string> write_report(const std::string& run_dir, const std::st
   md += "# " + row.method + "\n\n";
   if (eval->summary.is_object()) {
     const core::Json& p = eval->summary.value("provenance", core::Json::object());
-    md += "Evaluation folder `" + detail_dir + "`: " + std::to_string(eval->results.size()) + " episodes, state " +
-          eval->summary.value("state", std::string("unknown")) + ", source " + p.value("git_commit", std::string("unknown")) +
-          ", renderer " + p.value("gl_renderer", std::string("unknown")) + ".\n\n";
+    md += "Evaluation folder `" + detail_dir + "`: " + std::to_string(eval->results.size()) +
+          " episodes, state " + eval->summary.value("state", std::string("unknown")) + ", source " +
+          p.value("git_commit", std::string("unknown")) + ", renderer " +
+          p.value("gl_renderer", std::string("unknown")) + ".\n\n";
   }
-  md += "## Results\n\n" + core::table_markdown({row}, cells) + "\n" + core::intervals_markdown({row}, cells) + "\n";
+  md += "## Results\n\n" + core::table_markdown({row}, cells) + "\n" +
+        core::intervals_markdown({row}, cells) + "\n";
   if (m.rounds.size() > 1 || eval->config.reflection_rounds > 0) {
-    if (auto s = core::write_png(plot_reflection_rounds(m.rounds, row.method), report_dir + "/reflection.png"); !s)
+    if (auto s = core::write_png(plot_reflection_rounds(m.rounds, row.method),
+                                 report_dir + "/reflection.png");
+        !s)
       return s.error();
-    md += "## Reflection rounds\n\n" + core::rounds_markdown(m.rounds) + "\n![reflection](reflection.png)\n\n";
+    md += "## Reflection rounds\n\n" + core::rounds_markdown(m.rounds) +
+          "\n![reflection](reflection.png)\n\n";
   }
-  if (auto s = core::write_png(plot_category_success(m.by_category, "NSR per goal category: " + row.method),
-                               report_dir + "/categories.png");
+  if (auto s = core::write_png(
+          plot_category_success(m.by_category, "NSR per goal category: " + row.method),
+          report_dir + "/categories.png");
       !s)
     return s.error();
-  md += "## Success per goal category\n\nThe category each episode drew (present in its house); bars are NSR, lines "
-        "its 95 % interval.\n\n![categories](categories.png)\n\n";
+  md +=
+      "## Success per goal category\n\nThe category each episode drew (present in its house); bars "
+      "are NSR, lines "
+      "its 95 % interval.\n\n![categories](categories.png)\n\n";
 
   const auto failures = pick_failures(eval->results, spec.failed_episodes);
   if (!failures.empty()) {
-    md += "## Failed episodes\n\nReplayed with the evaluation's configuration and knowledge-base snapshot.\n\n";
+    md +=
+        "## Failed episodes\n\nReplayed with the evaluation's configuration and knowledge-base "
+        "snapshot.\n\n";
     for (const core::EpisodeResult* r : failures) {
       auto section = failure_section(*eval, *r, report_dir, spec);
       if (!section) return section.error().within(r->episode.spec.id);

@@ -21,7 +21,8 @@ bool parse_u64(const std::string& text, uint64_t& out) {
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 core::Result<std::vector<std::string>> expand_generated(const std::string& spec) {
@@ -40,8 +41,11 @@ core::Result<std::vector<std::string>> expand_generated(const std::string& spec)
   uint64_t lo = 0, hi = 0;
   if (!parse_u64(body.substr(0, dash), lo) || !parse_u64(body.substr(dash + 1), hi))
     return core::Error{spec, "bad seed range; " + form};
-  if (hi < lo) return core::Error{spec, "the range is empty (" + std::to_string(lo) + " > " + std::to_string(hi) + ")"};
-  if (hi - lo >= kMaxHouses) return core::Error{spec, "more than " + std::to_string(kMaxHouses) + " houses"};
+  if (hi < lo)
+    return core::Error{
+        spec, "the range is empty (" + std::to_string(lo) + " > " + std::to_string(hi) + ")"};
+  if (hi - lo >= kMaxHouses)
+    return core::Error{spec, "more than " + std::to_string(kMaxHouses) + " houses"};
   std::vector<std::string> out;
   out.reserve(size_t(hi - lo + 1));
   for (uint64_t s = lo;; ++s) {
@@ -61,7 +65,8 @@ core::Result<std::vector<std::string>> expand_scene_split(const std::string& spe
   if (std::filesystem::is_directory(spec, ec)) {
     std::vector<std::string> out;
     for (const auto& entry : std::filesystem::directory_iterator(spec, ec))
-      if (entry.is_regular_file() && entry.path().extension() == ".json") out.push_back(entry.path().string());
+      if (entry.is_regular_file() && entry.path().extension() == ".json")
+        out.push_back(entry.path().string());
     if (ec) return core::Error{spec, "cannot list the folder: " + ec.message()};
     if (out.empty()) return core::Error{spec, "the folder holds no .json house files"};
     std::sort(out.begin(), out.end());
@@ -80,9 +85,10 @@ core::Result<std::vector<std::string>> expand_scene_split(const std::string& spe
     if (!std::filesystem::is_regular_file(spec, ec)) return core::Error{spec, "no such house file"};
     return std::vector<std::string>{spec};
   }
-  return core::Error{spec,
-                     "not a scene split: expected gen:A-B, a folder of .json houses, a .jsonl[.gz] collection "
-                     "or a .json house"};
+  return core::Error{
+      spec,
+      "not a scene split: expected gen:A-B, a folder of .json houses, a .jsonl[.gz] collection "
+      "or a .json house"};
 }
 
 size_t shared_houses(const std::vector<std::string>& a, const std::vector<std::string>& b) {

@@ -45,7 +45,8 @@ std::vector<TableRowSpec> table_rows(const core::AgentConfig& base) {
   return rows;
 }
 
-core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfig& base, const std::string& keys) {
+core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfig& base,
+                                                          const std::string& keys) {
   const std::vector<TableRowSpec> all = table_rows(base);
   if (keys.empty() || keys == "all") return all;
   std::vector<TableRowSpec> out;
@@ -54,7 +55,8 @@ core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfi
   size_t start = 0;
   while (start <= keys.size()) {
     const size_t comma = keys.find(',', start);
-    const std::string key = keys.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string key =
+        keys.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     start = comma == std::string::npos ? keys.size() + 1 : comma + 1;
     if (key.empty()) continue;
     bool found = false;
@@ -72,7 +74,8 @@ core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfi
 }
 
 core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<TableRowSpec>& rows,
-                                     const TableProgress& on_progress, const std::atomic<bool>& cancel) {
+                                     const TableProgress& on_progress,
+                                     const std::atomic<bool>& cancel) {
   if (base.out_dir.empty()) return core::Error{"out_dir", "the table needs an output folder"};
   if (auto ok = validate_eval_config(base); !ok) return ok.error();
   std::error_code ec;
@@ -86,7 +89,8 @@ core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<T
       if (auto w = core::write_episode_set(*set, episodes); !w) return w.error();
     }
   }
-  if (!base.episodes_out.empty() && base.episodes_out != episodes) fs::copy_file(episodes, base.episodes_out, fs::copy_options::overwrite_existing, ec);
+  if (!base.episodes_out.empty() && base.episodes_out != episodes)
+    fs::copy_file(episodes, base.episodes_out, fs::copy_options::overwrite_existing, ec);
 
   TableOutcome out;
   core::Json json_rows = core::Json::array();
@@ -101,7 +105,8 @@ core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<T
       row.applicable = false;
       row.note = spec.note;
       out.rows.push_back(row);
-      json_rows.push_back({{"key", spec.key}, {"method", spec.method}, {"applicable", false}, {"note", spec.note}});
+      json_rows.push_back(
+          {{"key", spec.key}, {"method", spec.method}, {"applicable", false}, {"note", spec.note}});
       continue;
     }
     if (cancel) return core::Error{"table", "cancelled"};
@@ -150,12 +155,15 @@ core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<T
               {"cells", cells},
               {"episodes_file", episodes},
               {"rows", json_rows}};
-  if (auto s = write_text_atomically(base.out_dir + "/table.json", out.json.dump(2) + "\n"); !s) return s.error();
-  const std::string md = "# Results table\n\nAll rows ran on the same episodes (" + episodes + ").\n\n" +
-                         core::table_markdown(out.rows, cells) + "\n## With 95 % intervals\n\n" +
-                         core::intervals_markdown(out.rows, cells);
+  if (auto s = write_text_atomically(base.out_dir + "/table.json", out.json.dump(2) + "\n"); !s)
+    return s.error();
+  const std::string md = "# Results table\n\nAll rows ran on the same episodes (" + episodes +
+                         ").\n\n" + core::table_markdown(out.rows, cells) +
+                         "\n## With 95 % intervals\n\n" + core::intervals_markdown(out.rows, cells);
   if (auto s = write_text_atomically(base.out_dir + "/table.md", md); !s) return s.error();
-  if (auto s = write_text_atomically(base.out_dir + "/table.csv", core::table_csv(out.rows, cells)); !s) return s.error();
+  if (auto s = write_text_atomically(base.out_dir + "/table.csv", core::table_csv(out.rows, cells));
+      !s)
+    return s.error();
   return out;
 }
 

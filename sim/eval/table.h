@@ -27,7 +27,8 @@ struct TableRowSpec {
 // no-cot (not applicable to the builtin reasoner, which has no chain of thought to remove).
 std::vector<TableRowSpec> table_rows(const core::AgentConfig& base);
 // The rows named by comma-separated keys ("all" = every row); errors list the known keys.
-core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfig& base, const std::string& keys);
+core::Result<std::vector<TableRowSpec>> select_table_rows(const core::AgentConfig& base,
+                                                          const std::string& keys);
 
 struct TableOutcome {
   std::vector<core::TableRow> rows;
@@ -35,12 +36,14 @@ struct TableOutcome {
 };
 
 // Called about five times a second while a row runs.
-using TableProgress = std::function<void(const TableRowSpec& row, size_t row_number, const EvalProgress& progress)>;
+using TableProgress =
+    std::function<void(const TableRowSpec& row, size_t row_number, const EvalProgress& progress)>;
 
 // Samples the episodes once (out_dir/episodes.json, unless base.episodes_file is given) and
 // runs every applicable row on them. base.out_dir is required. Stops at the first row that
 // fails, or when `cancel` is set.
 core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<TableRowSpec>& rows,
-                                     const TableProgress& on_progress, const std::atomic<bool>& cancel);
+                                     const TableProgress& on_progress,
+                                     const std::atomic<bool>& cancel);
 
 }  // namespace cogddn::sim

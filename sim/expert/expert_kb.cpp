@@ -34,8 +34,8 @@ std::vector<const core::Instruction*> instructions_present(const core::Instructi
 
 }  // namespace
 
-core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactory& factory, core::KbStore& store,
-                                             const ExpertProgress& progress) {
+core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactory& factory,
+                                             core::KbStore& store, const ExpertProgress& progress) {
   const auto t0 = core::SteadyClock::now();
   const core::CategoryTable& table = core::CategoryTable::builtin();
   auto set = spec.instructions.empty() ? core::InstructionSet::builtin_seen(table)
@@ -57,12 +57,16 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
   core::Rng rng(core::derive_seed(spec.seed, core::hash_string("expert-kb")));
   int draws = 0;
   while (report.episodes < spec.episodes) {
-    if (++draws > spec.episodes * 20 + 100) return core::Error{"kb build", "too many unsolvable draws; check the scenes and instructions"};
-    const std::string house_ref = "gen:" + std::to_string(spec.first_scene_seed + rng.below(spec.scene_count));
+    if (++draws > spec.episodes * 20 + 100)
+      return core::Error{"kb build",
+                         "too many unsolvable draws; check the scenes and instructions"};
+    const std::string house_ref =
+        "gen:" + std::to_string(spec.first_scene_seed + rng.below(spec.scene_count));
     auto world = factory.world(house_ref);
     if (!world) return world.error();
     std::set<std::string> present;
-    for (const core::GoalObject& g : world->oracle->objects_of(all_categories)) present.insert(g.category);
+    for (const core::GoalObject& g : world->oracle->objects_of(all_categories))
+      present.insert(g.category);
     const auto candidates = instructions_present(*set, present);
     if (candidates.empty()) {
       ++report.rejected_draws;
@@ -81,7 +85,8 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
       continue;
     }
 
-    RenderSetup setup{factory.meshes(), factory.spec().camera, OsMesaSpec{factory.spec().single_threaded_gl}};
+    RenderSetup setup{factory.meshes(), factory.spec().camera,
+                      OsMesaSpec{factory.spec().single_threaded_gl}};
     auto env = make_environment(*world, setup);
     if (!env) return env.error();
     (*env)->reset(start);
@@ -93,7 +98,8 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
     for (size_t step = 0; step < actions.size(); ++step) {
       const core::Observation obs = (*env)->observe();
       const core::Action a = actions[step];
-      const auto dets = perception.detect(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step));
+      const auto dets =
+          perception.detect(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step));
       // the nearest detection of a goal category is the target the expert heads for
       const core::Detection* target = nullptr;
       for (const core::Detection& d : dets)
@@ -102,7 +108,8 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
             (!target || d.distance_m < target->distance_m))
           target = &d;
       if (target && obs.frame) {
-        const core::FreeSpaceProfile fs = core::free_space_profile(*obs.frame, obs.pose.horizon_deg, obs.camera_height_m);
+        const core::FreeSpaceProfile fs =
+            core::free_space_profile(*obs.frame, obs.pose.horizon_deg, obs.camera_height_m);
         const core::TargetEstimate t = core::target_from_detection(*target, obs.camera_height_m);
         const core::Annotation note = core::annotate_expert_step(t, fs, a);
         core::KbEntry e;

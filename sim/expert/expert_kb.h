@@ -33,11 +33,11 @@ struct ExpertKbSpec {
 };
 
 struct ExpertKbReport {
-  int episodes = 0;       // expert trajectories executed
-  int entries = 0;        // written to the store
-  int rejected_draws = 0; // draws with no reachable, visible goal
-  int model_annotations = 0;      // entries whose D and R the annotator model wrote
-  int annotation_fallbacks = 0;   // entries that got the builtin text because the model failed
+  int episodes = 0;                   // expert trajectories executed
+  int entries = 0;                    // written to the store
+  int rejected_draws = 0;             // draws with no reachable, visible goal
+  int model_annotations = 0;          // entries whose D and R the annotator model wrote
+  int annotation_fallbacks = 0;       // entries that got the builtin text because the model failed
   std::string last_annotation_error;  // why the last fallback happened ("" without one)
   double wall_s = 0;
 };
@@ -45,7 +45,8 @@ struct ExpertKbReport {
 // Called after each trajectory with (done, total).
 using ExpertProgress = std::function<void(int, int)>;
 
-core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactory& factory, core::KbStore& store,
+core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactory& factory,
+                                             core::KbStore& store,
                                              const ExpertProgress& progress = nullptr);
 
 }  // namespace cogddn::sim

@@ -50,7 +50,8 @@ core::Result<AssetInfo> AssetResolver::resolve(const std::string& asset_id) cons
                          "asset-database.json)"};
   AssetInfo info{cat->name, cat->typical_size_m, false};
   // The project's own assets carry their variant: "<Name>_cg<k>".
-  if (auto pos = asset_id.rfind("_cg"); pos != std::string::npos && asset_id.substr(0, pos) == cat->name) {
+  if (auto pos = asset_id.rfind("_cg");
+      pos != std::string::npos && asset_id.substr(0, pos) == cat->name) {
     char* end = nullptr;
     const long k = std::strtol(asset_id.c_str() + pos + 3, &end, 10);
     if (end && *end == 0 && k >= 0 && size_t(k) < cat->variants_m.size()) {

@@ -61,7 +61,8 @@ std::optional<core::Pose> House::agent_start() const {
   if (!a.is_object() || !a.contains("position")) return std::nullopt;
   core::Pose p;
   p.position = {a["position"].value("x", 0.0), a["position"].value("z", 0.0)};
-  if (a.contains("rotation")) p.yaw_deg = core::wrap_yaw(int(std::lround(a["rotation"].value("y", 0.0))));
+  if (a.contains("rotation"))
+    p.yaw_deg = core::wrap_yaw(int(std::lround(a["rotation"].value("y", 0.0))));
   p.horizon_deg = int(std::lround(a.value("horizon", 0.0)));
   return p;
 }

@@ -49,16 +49,16 @@ struct WallHole {
   std::string room0, room1, wall0, wall1;
   // corners in wall0's frame: x along the wall from its start, y up from the floor
   Vec3 hole_min, hole_max;
-  Vec3 asset_position;  // same frame
+  Vec3 asset_position;          // same frame
   Json extra = Json::object();  // openable, openness, ...
 };
 
 struct Object {
-  std::string id;        // "Mug|2|3" (not always of that form; never parse it)
-  std::string asset_id;  // "Mug_1", or the project's own "Mug_cg2"
-  Vec3 position;         // world centre of the asset's bounding box
-  Vec3 rotation_deg;     // Euler degrees; in practice only y is non-zero
-  int parent = -1;       // index of the receptacle it stands on, -1 for top level
+  std::string id;               // "Mug|2|3" (not always of that form; never parse it)
+  std::string asset_id;         // "Mug_1", or the project's own "Mug_cg2"
+  Vec3 position;                // world centre of the asset's bounding box
+  Vec3 rotation_deg;            // Euler degrees; in practice only y is non-zero
+  int parent = -1;              // index of the receptacle it stands on, -1 for top level
   bool lists_children = false;  // the file had a "children" key (kept even when empty)
   Json extra = Json::object();  // kinematic, layer, openness, isDirty, ...
 

@@ -17,12 +17,24 @@ inline constexpr uint32_t kFloorIdBase = 0x400000;    // rooms[r] floor
 inline constexpr uint32_t kCeilingIdBase = 0x500000;  // rooms[r] ceiling
 inline constexpr uint32_t kIdRange = 0x100000;
 
-inline uint32_t object_instance_id(size_t object_index) { return kObjectIdBase + uint32_t(object_index); }
-inline uint32_t door_instance_id(size_t j) { return kDoorIdBase + uint32_t(j); }
-inline uint32_t window_instance_id(size_t j) { return kWindowIdBase + uint32_t(j); }
-inline uint32_t wall_instance_id(size_t w) { return kWallIdBase + uint32_t(w); }
-inline uint32_t floor_instance_id(size_t r) { return kFloorIdBase + uint32_t(r); }
-inline uint32_t ceiling_instance_id(size_t r) { return kCeilingIdBase + uint32_t(r); }
+inline uint32_t object_instance_id(size_t object_index) {
+  return kObjectIdBase + uint32_t(object_index);
+}
+inline uint32_t door_instance_id(size_t j) {
+  return kDoorIdBase + uint32_t(j);
+}
+inline uint32_t window_instance_id(size_t j) {
+  return kWindowIdBase + uint32_t(j);
+}
+inline uint32_t wall_instance_id(size_t w) {
+  return kWallIdBase + uint32_t(w);
+}
+inline uint32_t floor_instance_id(size_t r) {
+  return kFloorIdBase + uint32_t(r);
+}
+inline uint32_t ceiling_instance_id(size_t r) {
+  return kCeilingIdBase + uint32_t(r);
+}
 
 // What kind of thing an id names and its index in the house's list; nullopt for 0 / junk.
 struct InstanceRef {
@@ -34,12 +46,18 @@ inline std::optional<InstanceRef> decode_instance_id(uint32_t id) {
   if (id < kDoorIdBase) return InstanceRef{core::InstanceKind::Object, id - kObjectIdBase};
   const uint32_t range = id / kIdRange, index = id % kIdRange;
   switch (range) {
-    case 1: return InstanceRef{core::InstanceKind::Door, index};
-    case 2: return InstanceRef{core::InstanceKind::Window, index};
-    case 3: return InstanceRef{core::InstanceKind::Wall, index};
-    case 4: return InstanceRef{core::InstanceKind::Floor, index};
-    case 5: return InstanceRef{core::InstanceKind::Ceiling, index};
-    default: return std::nullopt;
+    case 1:
+      return InstanceRef{core::InstanceKind::Door, index};
+    case 2:
+      return InstanceRef{core::InstanceKind::Window, index};
+    case 3:
+      return InstanceRef{core::InstanceKind::Wall, index};
+    case 4:
+      return InstanceRef{core::InstanceKind::Floor, index};
+    case 5:
+      return InstanceRef{core::InstanceKind::Ceiling, index};
+    default:
+      return std::nullopt;
   }
 }
 

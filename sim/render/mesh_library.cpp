@@ -156,8 +156,7 @@ class MeshLibraryLoader {
       lib_->order_.push_back(category.name);
       lib_->entries_.emplace(category.name, std::move(entry));
     }
-    lib_->stats_.load_ms =
-        core::ms_since(start);
+    lib_->stats_.load_ms = core::ms_since(start);
     return lib_;
   }
 

@@ -163,11 +163,11 @@ void entry_editor(KbEditor& editor) {
   const core::KbEntry& e = *editor.loaded();
   ImGui::TextColored(kTextLabel, "#%lld", static_cast<long long>(e.id));
   ImGui::SameLine();
-  ImGui::TextColored(
-      kTextMuted, "revision %lld  |  %s  |  %s  |  targets %s  |  updated %s UTC",
-      static_cast<long long>(e.revision), std::string(core::kb_source_name(e.source)).c_str(),
-      std::string(core::kb_process_name(e.situation.process)).c_str(), targets(e).c_str(),
-      core::utc_text(e.updated_ms).c_str());
+  ImGui::TextColored(kTextMuted, "revision %lld  |  %s  |  %s  |  targets %s  |  updated %s UTC",
+                     static_cast<long long>(e.revision),
+                     std::string(core::kb_source_name(e.source)).c_str(),
+                     std::string(core::kb_process_name(e.situation.process)).c_str(),
+                     targets(e).c_str(), core::utc_text(e.updated_ms).c_str());
   ImGui::TextColored(
       kTextMuted, "demand \"%s\"  |  bearing %+.0f deg, %.2f m  |  episode %s step %d",
       e.demand.c_str(), e.situation.target_bearing_deg, e.situation.target_distance_m,

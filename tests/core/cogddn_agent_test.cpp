@@ -98,8 +98,10 @@ TEST(CogDdnAgent, ASetObstacleFlagMakesExploreReplan) {
   SyntheticScene scene;
   FakeEnvironment env(scene);
   // a box of glass around the start, invisible to depth: whichever way the plan walks, it hits it
-  for (auto [a, b] : {std::pair<Vec2, Vec2>{{-0.6, -0.6}, {0.6, -0.6}}, {{0.6, -0.6}, {0.6, 0.6}},
-                      {{0.6, 0.6}, {-0.6, 0.6}}, {{-0.6, 0.6}, {-0.6, -0.6}}})
+  for (auto [a, b] : {std::pair<Vec2, Vec2>{{-0.6, -0.6}, {0.6, -0.6}},
+                      {{0.6, -0.6}, {0.6, 0.6}},
+                      {{0.6, 0.6}, {-0.6, 0.6}},
+                      {{-0.6, 0.6}, {-0.6, -0.6}}})
     env.hidden.push_back({a, b});
   env.reset({{0, 0}, 0, 30});
   CogDdnAgent agent = make_agent({"Mug"}, {}, /*reflection=*/false);
@@ -115,9 +117,11 @@ TEST(CogDdnAgent, ASetObstacleFlagMakesExploreReplan) {
       ASSERT_FALSE(rec.queue.empty()) << "the block should interrupt a queued plan";
       StepRecord next = agent.decide(env.observe());
       EXPECT_TRUE(next.obstacle_flag);
-      EXPECT_EQ(next.process, StepProcess::Explore) << "X must force a new plan, not pop the old one";
+      EXPECT_EQ(next.process, StepProcess::Explore)
+          << "X must force a new plan, not pop the old one";
       ASSERT_FALSE(next.thought.decision.empty());
-      EXPECT_NE(next.thought.decision.front(), Action::MoveAhead) << "not straight into the obstacle again";
+      EXPECT_NE(next.thought.decision.front(), Action::MoveAhead)
+          << "not straight into the obstacle again";
     }
   }
   EXPECT_TRUE(saw_block);
@@ -165,8 +169,10 @@ TEST(CogDdnAgent, ReflectionWritesAnEntryThatTheFastPathUsesNextTime) {
     ASSERT_TRUE(rec.action);
     const ActResult res = env.act(*rec.action);
     agent.observe_result(rec, res);
-    if (rec.process == StepProcess::Reflect) reflect_step = rec;
-    else if (*rec.action == Action::MoveAhead && !res.success) blocked_step = rec;
+    if (rec.process == StepProcess::Reflect)
+      reflect_step = rec;
+    else if (*rec.action == Action::MoveAhead && !res.success)
+      blocked_step = rec;
   }
   ASSERT_TRUE(blocked_step) << "the exploit move into the pane must be blocked";
   ASSERT_TRUE(reflect_step) << "a blocked exploit move calls the analytic process";

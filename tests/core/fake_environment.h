@@ -44,17 +44,26 @@ class FakeEnvironment : public core::Environment {
         }
         break;
       }
-      case core::Action::RotateLeft: pose_.yaw_deg = core::wrap_yaw(pose_.yaw_deg - 30); break;
-      case core::Action::RotateRight: pose_.yaw_deg = core::wrap_yaw(pose_.yaw_deg + 30); break;
+      case core::Action::RotateLeft:
+        pose_.yaw_deg = core::wrap_yaw(pose_.yaw_deg - 30);
+        break;
+      case core::Action::RotateRight:
+        pose_.yaw_deg = core::wrap_yaw(pose_.yaw_deg + 30);
+        break;
       case core::Action::LookUp:
-        if (pose_.horizon_deg - 30 < spec_.min_horizon_deg) r.success = false;
-        else pose_.horizon_deg -= 30;
+        if (pose_.horizon_deg - 30 < spec_.min_horizon_deg)
+          r.success = false;
+        else
+          pose_.horizon_deg -= 30;
         break;
       case core::Action::LookDown:
-        if (pose_.horizon_deg + 30 > spec_.max_horizon_deg) r.success = false;
-        else pose_.horizon_deg += 30;
+        if (pose_.horizon_deg + 30 > spec_.max_horizon_deg)
+          r.success = false;
+        else
+          pose_.horizon_deg += 30;
         break;
-      case core::Action::Done: break;
+      case core::Action::Done:
+        break;
     }
     last_ok_ = r.success;
     r.pose = pose_;

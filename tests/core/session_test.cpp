@@ -39,7 +39,8 @@ Fixture make_session(int max_steps = 100, bool with_mug = true) {
   Fixture f;
   f.reasoner = std::make_shared<CountingReasoner>(std::make_shared<BuiltinReasoner>(*matcher));
   test::SyntheticScene scene;
-  if (with_mug) scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.5, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
+  if (with_mug)
+    scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.5, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
   CogDdnSpec spec;
   spec.perception.mode = PerceptionSpec::Mode::Oracle;
   spec.oracle_categories = std::vector<std::string>{"Mug"};
@@ -74,7 +75,8 @@ TEST(Session, CommandsFromTwoThreadsAreAppliedInOrder) {
     for (Action x : a_actions) fa.push_back(f.session->submit(Command::act(x)));
   });
   std::thread tb([&] {
-    for (int i = 0; i < 6; ++i) fb.push_back(f.session->submit(Command::act(i % 2 ? Action::LookUp : Action::LookDown)));
+    for (int i = 0; i < 6; ++i)
+      fb.push_back(f.session->submit(Command::act(i % 2 ? Action::LookUp : Action::LookDown)));
   });
   ta.join();
   tb.join();
@@ -95,7 +97,8 @@ TEST(Session, CommandsFromTwoThreadsAreAppliedInOrder) {
   EXPECT_EQ(f.session->record_count(), 13);
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(f.session->record(steps_a[size_t(i)])->action, Action::RotateLeft);
-    EXPECT_EQ(f.session->record(steps_b[size_t(i)])->action, i % 2 ? Action::LookUp : Action::LookDown);
+    EXPECT_EQ(f.session->record(steps_b[size_t(i)])->action,
+              i % 2 ? Action::LookUp : Action::LookDown);
   }
   // the poses follow the actions: six left turns from yaw 0
   EXPECT_EQ(f.session->status().pose.yaw_deg, 180);

@@ -20,7 +20,8 @@ const std::string kGolden = std::string(COGDDN_SOURCE_DIR) + "/tests/golden/";
 
 // A fresh, empty scratch folder for one test.
 std::string scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cogddn-golden-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("cogddn-golden-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
@@ -44,28 +45,33 @@ std::vector<core::Json> read_lines(const std::string& path) {
 
 void expect_same_records(const std::vector<core::Json>& got, const std::vector<core::Json>& want) {
   ASSERT_EQ(got.size(), want.size());
-  for (size_t i = 0; i < want.size(); ++i) ASSERT_EQ(got[i], want[i]) << "record " << i << " differs";
+  for (size_t i = 0; i < want.size(); ++i)
+    ASSERT_EQ(got[i], want[i]) << "record " << i << " differs";
 }
 
 TEST(Golden, EvaluationReproducesItsResultsByteForByte) {
   const std::string out = scratch("eval") + "/eval";
-  const int rc = test::run_to_end({COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5", "--episodes", "3",
-                                   "--reflection-rounds", "2", "--jobs", "1", "--primitives", "--quiet", "--out", out},
-                                  out + ".log");
+  const int rc = test::run_to_end(
+      {COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5", "--episodes", "3",
+       "--reflection-rounds", "2", "--jobs", "1", "--primitives", "--quiet", "--out", out},
+      out + ".log");
   ASSERT_EQ(rc, 0) << test::read_file_text(out + ".log");
   const std::string got = test::read_file_text(out + "/results.jsonl");
   const std::string want = test::read_file_text(kGolden + "eval_noisy_seed5_results.jsonl");
   ASSERT_FALSE(want.empty());
-  EXPECT_TRUE(got == want) << "results.jsonl differs from tests/golden/eval_noisy_seed5_results.jsonl";
+  EXPECT_TRUE(got == want)
+      << "results.jsonl differs from tests/golden/eval_noisy_seed5_results.jsonl";
 }
 
 TEST(Golden, CliRunReproducesItsTrace) {
   const std::string out = scratch("run") + "/run";
-  const int rc = test::run_to_end({COGDDN_EXE, "run", "--seed", "7", "--demand", "I am thirsty", "--perception",
-                                   "noisy", "--primitives", "--quiet", "--max-steps", "40", "--out", out},
-                                  out + ".log");
+  const int rc = test::run_to_end(
+      {COGDDN_EXE, "run", "--seed", "7", "--demand", "I am thirsty", "--perception", "noisy",
+       "--primitives", "--quiet", "--max-steps", "40", "--out", out},
+      out + ".log");
   ASSERT_EQ(rc, 0) << test::read_file_text(out + ".log");
-  expect_same_records(read_lines(out + "/trace.jsonl"), read_lines(kGolden + "run_noisy_seed7_trace.jsonl"));
+  expect_same_records(read_lines(out + "/trace.jsonl"),
+                      read_lines(kGolden + "run_noisy_seed7_trace.jsonl"));
 }
 
 TEST(Golden, SessionTakesTheSameStepsAsTheCliRun) {

@@ -153,8 +153,8 @@ std::string answer_head(int port, const std::string& request, int limit_s) {
   if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0 &&
       ::send(fd, request.data(), request.size(), MSG_NOSIGNAL) == ssize_t(request.size())) {
     char buf[4096];
-    for (ssize_t n; answer.find("\r\n\r\n") == std::string::npos &&
-                    (n = ::recv(fd, buf, sizeof buf, 0)) > 0;)
+    for (ssize_t n;
+         answer.find("\r\n\r\n") == std::string::npos && (n = ::recv(fd, buf, sizeof buf, 0)) > 0;)
       answer.append(buf, size_t(n));
   }
   ::close(fd);
@@ -172,11 +172,11 @@ TEST(Security, DeclaredSizesAreRefusedBeforeTheBodyIsRead) {
   // must answer 413 from the headers alone. One that discards the declared body first (as
   // cpp-httplib does on its own) holds a handler thread for its 30 s read timeout per such
   // request, so a few clients can stall every handler.
-  const std::string head = answer_head(
-      s.port(),
-      "POST /v1/runs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
-      "Content-Length: 10000000000\r\n\r\n{}",
-      5);
+  const std::string head =
+      answer_head(s.port(),
+                  "POST /v1/runs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                  "Content-Length: 10000000000\r\n\r\n{}",
+                  5);
   EXPECT_EQ(head.rfind("HTTP/1.1 413", 0), 0u)
       << "no 413 within 5 s of the headers: " << head.substr(0, 400);
   const std::string long_path = "/v1/runs/" + std::string(20000, 'a');

@@ -23,7 +23,8 @@ std::shared_ptr<RunFactory> factory() {
 // Two rooms joined by a door; the fridge stands in the far one, out of sight from the start.
 House fridge_next_door() {
   House h = test::two_rooms_with_door();
-  h.objects.push_back(test::make_object("Fridge|2|0", "Fridge", {7.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
+  h.objects.push_back(
+      test::make_object("Fridge|2|0", "Fridge", {7.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
   return h;
 }
 
@@ -41,8 +42,10 @@ TEST(Episode, TheAgentFindsTheTargetInTheNextRoom) {
   std::string trace;
   for (const auto& r : out.records)
     trace += std::to_string(r.step) + " " + core::step_process_name(r.process) + " " +
-             (r.action ? std::string(core::action_name(*r.action)) : "-") + " " + core::to_string(r.pose) + "\n";
-  EXPECT_TRUE(out.score.navigation_success) << core::failure_reason_name(out.failure) << "\n" << trace;
+             (r.action ? std::string(core::action_name(*r.action)) : "-") + " " +
+             core::to_string(r.pose) + "\n";
+  EXPECT_TRUE(out.score.navigation_success) << core::failure_reason_name(out.failure) << "\n"
+                                            << trace;
   EXPECT_TRUE(out.score.selection_success) << trace;
   EXPECT_GT(out.score.spl, 0.2);
   EXPECT_GT(out.end.shortest_length_m, 3.0);
@@ -56,8 +59,9 @@ TEST(Episode, AGeneratedHouseRunsToAScoredEnd) {
   auto prepared = factory()->prepare(req, sim::KbBinding::none());
   ASSERT_TRUE(prepared.ok()) << prepared.error().message();
   EXPECT_FALSE(prepared->parts.spec.goal_categories.empty());
-  const core::EpisodeOutcome out = core::run_episode(*prepared->parts.env, *prepared->parts.agent,
-                                                     *prepared->world.oracle, prepared->parts.spec, 2);
+  const core::EpisodeOutcome out =
+      core::run_episode(*prepared->parts.env, *prepared->parts.agent, *prepared->world.oracle,
+                        prepared->parts.spec, 2);
   ASSERT_FALSE(out.records.empty());
   EXPECT_LE(out.steps, 40);
   for (const auto& r : out.records) {

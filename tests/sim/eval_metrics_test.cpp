@@ -13,8 +13,9 @@
 namespace cogddn::core {
 namespace {
 
-EpisodeResult result(int64_t index, const std::string& cell, bool nsr, bool ssr, double spl, int round = 1,
-                     const std::string& category = "Cup", const std::string& failure = "") {
+EpisodeResult result(int64_t index, const std::string& cell, bool nsr, bool ssr, double spl,
+                     int round = 1, const std::string& category = "Cup",
+                     const std::string& failure = "") {
   EpisodeResult r;
   r.episode.index = index;
   r.episode.cell = cell;
@@ -41,11 +42,14 @@ EpisodeResult result(int64_t index, const std::string& cell, bool nsr, bool ssr,
 }
 
 std::vector<EpisodeResult> fixed_results() {
-  return {result(0, "seen-seen", true, true, 0.5),       result(1, "seen-seen", true, false, 0.25),
+  return {result(0, "seen-seen", true, true, 0.5),
+          result(1, "seen-seen", true, false, 0.25),
           result(2, "seen-seen", false, false, 0, 1, "Mug", "never matched"),
           result(3, "seen-seen", false, false, 0, 1, "Mug", "wrong Done"),
-          result(4, "unseen-unseen", true, true, 1.0, 1, "Mug"), result(5, "unseen-unseen", false, false, 0),
-          result(6, "seen-seen", true, true, 0.75, 2),      result(7, "unseen-unseen", false, false, 0, 2)};
+          result(4, "unseen-unseen", true, true, 1.0, 1, "Mug"),
+          result(5, "unseen-unseen", false, false, 0),
+          result(6, "seen-seen", true, true, 0.75, 2),
+          result(7, "unseen-unseen", false, false, 0, 2)};
 }
 
 TEST(EvalMetrics, AggregatesCellsRoundsAndCategories) {
@@ -86,7 +90,8 @@ TEST(EvalMetrics, DoNotDependOnTheOrderResultsArriveIn) {
 }
 
 TEST(EvalMetrics, AllOrNothingGiveClosedIntervals) {
-  std::vector<EpisodeResult> wins = {result(0, "seen-seen", true, true, 1), result(1, "seen-seen", true, true, 1)};
+  std::vector<EpisodeResult> wins = {result(0, "seen-seen", true, true, 1),
+                                     result(1, "seen-seen", true, true, 1)};
   const MetricBlock m = aggregate(wins).cells.at("seen-seen");
   EXPECT_DOUBLE_EQ(m.nsr.ci.hi, 1.0);
   EXPECT_GT(m.nsr.ci.lo, 0.0);
@@ -123,11 +128,13 @@ TEST(EvalMetrics, BadResultLinesNameTheField) {
 }
 
 TEST(EvalMetrics, ResultsFilesSkipACutOffLastLineOnly) {
-  const std::string path = (std::filesystem::temp_directory_path() / "cogddn_eval_metrics_results.jsonl").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "cogddn_eval_metrics_results.jsonl").string();
   const auto rs = fixed_results();
   {
     std::ofstream out(path);
-    out << episode_result_to_json(rs[0]).dump() << "\n" << episode_result_to_json(rs[1]).dump() << "\n";
+    out << episode_result_to_json(rs[0]).dump() << "\n"
+        << episode_result_to_json(rs[1]).dump() << "\n";
     out << episode_result_to_json(rs[2]).dump().substr(0, 40);  // killed mid-write
   }
   auto read = read_results_jsonl(path);
@@ -135,7 +142,8 @@ TEST(EvalMetrics, ResultsFilesSkipACutOffLastLineOnly) {
   EXPECT_EQ(read->size(), 2u);
   {
     std::ofstream out(path);
-    out << episode_result_to_json(rs[0]).dump() << "\n{not json\n" << episode_result_to_json(rs[1]).dump() << "\n";
+    out << episode_result_to_json(rs[0]).dump() << "\n{not json\n"
+        << episode_result_to_json(rs[1]).dump() << "\n";
   }
   read = read_results_jsonl(path);
   ASSERT_FALSE(read.ok());
@@ -153,7 +161,8 @@ TEST(EvalMetrics, MergeDropsIdenticalDuplicatesAndRefusesConflicts) {
   rs.back().steps += 1;
   merged = merge_results(rs);
   ASSERT_FALSE(merged.ok());
-  EXPECT_NE(merged.error().message().find("episode 3"), std::string::npos) << merged.error().message();
+  EXPECT_NE(merged.error().message().find("episode 3"), std::string::npos)
+      << merged.error().message();
 }
 
 TEST(EvalMetrics, TablesShowPercentagesAndIntervals) {
@@ -162,16 +171,19 @@ TEST(EvalMetrics, TablesShowPercentagesAndIntervals) {
   TableRow na{"CogDDN without chain of thought", "-", "-", false, "not applicable for builtin", {}};
   const std::vector<std::string> cells = {"seen-seen", "unseen-unseen"};
   const std::string md = table_markdown({row, na}, cells);
-  EXPECT_NE(md.find("| CogDDN (builtin) | depth + detections | short | 60.0 | 30.0 | 40.0 |"), std::string::npos)
+  EXPECT_NE(md.find("| CogDDN (builtin) | depth + detections | short | 60.0 | 30.0 | 40.0 |"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("not applicable for builtin"), std::string::npos);
   EXPECT_NE(md.find("n/a | n/a | n/a"), std::string::npos);
   const std::string ci = intervals_markdown({row}, cells);
   EXPECT_NE(ci.find("60.0 [23.1, 88.2]"), std::string::npos) << ci;
   const std::string csv = table_csv({row}, cells);
-  EXPECT_NE(csv.find("CogDDN (builtin),depth + detections,short,seen-seen,5,0.6000,0.2307,0.8824,"), std::string::npos)
+  EXPECT_NE(csv.find("CogDDN (builtin),depth + detections,short,seen-seen,5,0.6000,0.2307,0.8824,"),
+            std::string::npos)
       << csv;
-  EXPECT_NE(rounds_markdown(m.rounds).find("| 2 | 2 | 50.0"), std::string::npos) << rounds_markdown(m.rounds);
+  EXPECT_NE(rounds_markdown(m.rounds).find("| 2 | 2 | 50.0"), std::string::npos)
+      << rounds_markdown(m.rounds);
 }
 
 TEST(EvalMetrics, EpisodeSetsRoundTripAndRejectDuplicates) {

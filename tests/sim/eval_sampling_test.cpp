@@ -17,13 +17,14 @@ namespace {
 namespace fs = std::filesystem;
 
 core::InstructionSet seen_demands() {
-  auto set = core::InstructionSet::load(test::asset("demands.json:seen"), core::CategoryTable::builtin());
+  auto set =
+      core::InstructionSet::load(test::asset("demands.json:seen"), core::CategoryTable::builtin());
   EXPECT_TRUE(set.ok());
   return *set;
 }
 
-CellSampling small_cell(const std::vector<std::string>& houses, const core::InstructionSet& ins, int count,
-                        int threads, uint64_t seed = 11) {
+CellSampling small_cell(const std::vector<std::string>& houses, const core::InstructionSet& ins,
+                        int count, int threads, uint64_t seed = 11) {
   CellSampling s;
   s.cell = "seen-seen";
   s.count = count;
@@ -81,11 +82,13 @@ TEST(EvalSampling, EveryEpisodeFollowsDdnsProtocolAndCanBeSolved) {
               e.spec.goal_categories.end());
     auto world = worlds.get(e.spec.house);
     ASSERT_TRUE(world.ok());
-    EXPECT_FALSE(world->oracle->objects_of({e.category}).empty()) << e.category << " is not in the house";
+    EXPECT_FALSE(world->oracle->objects_of({e.category}).empty())
+        << e.category << " is not in the house";
     EXPECT_TRUE(std::set<int>({0, 90, 180, 270}).count(e.spec.start.yaw_deg));
     EXPECT_TRUE(std::set<int>({0, 30, -30}).count(e.spec.start.horizon_deg));
     EXPECT_TRUE(world->occupancy->is_free(e.spec.start.position));
-    const LatticePlan plan = world->oracle->expert_lattice_plan(e.spec.start, e.spec.goal_categories);
+    const LatticePlan plan =
+        world->oracle->expert_lattice_plan(e.spec.start, e.spec.goal_categories);
     EXPECT_TRUE(plan.reached);
     EXPECT_EQ(int(plan.actions.size()), e.expert_actions);
     EXPECT_EQ(e.spec.max_steps, 60);
@@ -109,9 +112,11 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
     test::add_room(tmp, "room|2", "Kitchen", 4, 0, 6, 4);
     closed.walls = tmp.walls;
   }
-  closed.objects.push_back(test::make_object("Fridge|2|0", "Fridge", {5.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
+  closed.objects.push_back(
+      test::make_object("Fridge|2|0", "Fridge", {5.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
   House open = test::two_rooms_with_door();
-  open.objects.push_back(test::make_object("Fridge|2|0", "Fridge", {7.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
+  open.objects.push_back(
+      test::make_object("Fridge|2|0", "Fridge", {7.55, 0.92, 2.0}, {0.8, 1.84, 0.72}, 270));
   House empty = test::one_room();
   ASSERT_TRUE(save_house(closed, (dir / "a_closed.json").string()).ok());
   ASSERT_TRUE(save_house(open, (dir / "b_open.json").string()).ok());
@@ -123,7 +128,8 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
   WorldCache worlds{AssetResolver()};
   auto draws = sample_cell(small_cell(*houses, ins, 6, 2), worlds);
   ASSERT_TRUE(draws.ok()) << draws.error().message();
-  for (const core::EvalEpisode& e : draws->episodes) EXPECT_EQ(e.spec.house, (dir / "b_open.json").string());
+  for (const core::EvalEpisode& e : draws->episodes)
+    EXPECT_EQ(e.spec.house, (dir / "b_open.json").string());
   EXPECT_GT(draws->rejected.unsolvable, 0);
   EXPECT_GT(draws->rejected.no_category, 0);
 
@@ -133,7 +139,8 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
   hopeless.max_draws_per_episode = 20;
   auto none = sample_cell(hopeless, worlds);
   ASSERT_FALSE(none.ok());
-  EXPECT_NE(none.error().message().find("no solvable episode"), std::string::npos) << none.error().message();
+  EXPECT_NE(none.error().message().find("no solvable episode"), std::string::npos)
+      << none.error().message();
   fs::remove_all(dir);
 }
 
@@ -146,11 +153,13 @@ TEST(EvalSampling, SceneSplitsExpandAndBadOnesSayWhy) {
   ASSERT_TRUE(rooms.ok());
   EXPECT_EQ(*rooms, (std::vector<std::string>{"gen:0:2", "gen:1:2"}));
   EXPECT_EQ(*expand_scene_split("gen:7"), std::vector<std::string>{"gen:7"});
-  auto folder = expand_scene_split(test::shared_data("procthor/houses/zhiyuan-gao_procthor/houses_20"));
+  auto folder =
+      expand_scene_split(test::shared_data("procthor/houses/zhiyuan-gao_procthor/houses_20"));
   ASSERT_TRUE(folder.ok()) << folder.error().message();
   EXPECT_EQ(folder->size(), 4u);
   EXPECT_TRUE(std::is_sorted(folder->begin(), folder->end()));
-  for (const char* bad : {"gen:5-3", "gen:a-b", "gen:0-1:9", "/no/such/folder/x.json", "houses.txt", ""}) {
+  for (const char* bad :
+       {"gen:5-3", "gen:a-b", "gen:0-1:9", "/no/such/folder/x.json", "houses.txt", ""}) {
     auto r = expand_scene_split(bad);
     EXPECT_FALSE(r.ok()) << bad;
     if (!r.ok() && *bad) {

@@ -795,7 +795,8 @@ TEST(KbBrowser, FiltersAndPagesTheSharedFile) {
   b.filter.process = core::KbProcess::Explore;
   b.refresh();
   EXPECT_EQ(b.result().total, 15);
-  for (const core::KbEntry& e : b.result().entries) EXPECT_EQ(e.situation.process, core::KbProcess::Explore);
+  for (const core::KbEntry& e : b.result().entries)
+    EXPECT_EQ(e.situation.process, core::KbProcess::Explore);
   b.filter.process.reset();
   b.filter.category = "mug";
   b.refresh();

@@ -9,8 +9,8 @@
 
 #include "core/catalog/category_table.h"
 #include "core/match/demand_matcher.h"
-#include "core/reason/builtin/explore_policy.h"
 #include "core/reason/builtin/exploit_policy.h"
+#include "core/reason/builtin/explore_policy.h"
 #include "core/reason/builtin/reflect_policy.h"
 #include "core/reason/reasoner.h"
 
@@ -22,7 +22,7 @@ struct BuiltinReasonerSpec {
   ReflectParams reflect;
   // The fast path: a retrieved experience this close (situation distance) decides.
   double kb_decide_distance = 0.35;
-  int kb_decide_votes = 3;  // of the close experiences, this many must agree (or all of them)
+  int kb_decide_votes = 3;   // of the close experiences, this many must agree (or all of them)
   int candidates_shown = 5;  // T listed in traces
 };
 

@@ -15,17 +15,19 @@ Annotation annotate_expert_step(const TargetEstimate& t, const FreeSpaceProfile&
                     describe_distance(fs.ahead_clear_m) + ".";
   switch (a) {
     case Action::MoveAhead:
-      out.reasoning = centred ? "It is ahead and the way is open, so I step toward it."
-                              : "The free path toward it runs straight on from here, so I step forward before "
-                                "turning toward it.";
+      out.reasoning =
+          centred ? "It is ahead and the way is open, so I step toward it."
+                  : "The free path toward it runs straight on from here, so I step forward before "
+                    "turning toward it.";
       break;
     case Action::RotateLeft:
     case Action::RotateRight: {
       const bool toward = (a == Action::RotateRight) == (t.bearing_deg > 0);
-      out.reasoning = toward && !centred
-                          ? "It is to my " + side + ", so I turn toward it."
-                          : std::string("Something stands in the direct way; the shortest free path goes ") +
-                                (a == Action::RotateRight ? "right" : "left") + ", so I turn there.";
+      out.reasoning =
+          toward && !centred
+              ? "It is to my " + side + ", so I turn toward it."
+              : std::string("Something stands in the direct way; the shortest free path goes ") +
+                    (a == Action::RotateRight ? "right" : "left") + ", so I turn there.";
       break;
     }
     case Action::LookDown:

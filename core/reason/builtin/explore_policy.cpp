@@ -114,11 +114,13 @@ Thought explore_plan(const ExploreContext& ctx, const ExploreParams& p) {
         plan.insert(plan.end(), turn.begin(), turn.end());
         const double run = std::min(distance(ctx.pose.position, best->center), 2.0);
         const bool facing_now = turn.empty();
-        const int moves = facing_now ? std::min(moves_for(fs.ahead_clear_m, p), int(run / p.move_step_m))
-                                     : std::max(1, int(run / p.move_step_m) / 2);
+        const int moves = facing_now
+                              ? std::min(moves_for(fs.ahead_clear_m, p), int(run / p.move_step_m))
+                              : std::max(1, int(run / p.move_step_m) / 2);
         append(plan, Action::MoveAhead, std::max(moves, turn.empty() ? 1 : 0));
-        t.reasoning = why + "My map shows unexplored space " + describe_distance(distance(ctx.pose.position, best->center)) +
-                      " away, " + describe_bearing(bearing) + "; I head for it along seen free floor.";
+        t.reasoning = why + "My map shows unexplored space " +
+                      describe_distance(distance(ctx.pose.position, best->center)) + " away, " +
+                      describe_bearing(bearing) + "; I head for it along seen free floor.";
         return t;
       }
     }
@@ -127,13 +129,15 @@ Thought explore_plan(const ExploreContext& ctx, const ExploreParams& p) {
   // 4. Look around when newly arrived somewhere (or at the start), unless blocked.
   const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
   const int scan_deg = p.scan_rotations * p.rotate_step_deg;
-  const bool arrived = moves_since_scan(ctx.memory) >= p.scan_after_moves || ctx.memory.items().empty();
+  const bool arrived =
+      moves_since_scan(ctx.memory) >= p.scan_after_moves || ctx.memory.items().empty();
   if (!ctx.obstacle_flag && (arrived || (std::abs(turned) > 0 && std::abs(turned) < scan_deg &&
                                          moves_since_scan(ctx.memory) == 0))) {
     const Action dir = turned < 0 ? Action::RotateLeft : Action::RotateRight;
     append(plan, dir, 3);
     t.reasoning = why + "I have not looked around here yet (turned " +
-                  std::to_string(std::abs(turned)) + " deg so far), so I keep turning to scan the room.";
+                  std::to_string(std::abs(turned)) +
+                  " deg so far), so I keep turning to scan the room.";
     return t;
   }
 
@@ -153,16 +157,20 @@ Thought explore_plan(const ExploreContext& ctx, const ExploreParams& p) {
     plan.insert(plan.end(), turn.begin(), turn.end());
     append(plan, Action::MoveAhead, std::max(1, moves_for(fs.free_m[size_t(best_bin)], p)));
     t.reasoning = why + "The floor " + describe_bearing(bearing) + " is open for " +
-                  describe_distance(fs.free_m[size_t(best_bin)]) + ", so I walk that way to reach new space" +
+                  describe_distance(fs.free_m[size_t(best_bin)]) +
+                  ", so I walk that way to reach new space" +
                   (ctx.obstacle_flag ? " instead of the blocked way ahead." : ".");
     return t;
   }
 
   // 6. Boxed in: turn a quarter toward the less cluttered side and look again.
   double left = 0, right = 0;
-  for (size_t i = 0; i < fs.free_m.size(); ++i) (fs.bearing_deg[i] < 0 ? left : right) += fs.free_m[i];
+  for (size_t i = 0; i < fs.free_m.size(); ++i)
+    (fs.bearing_deg[i] < 0 ? left : right) += fs.free_m[i];
   append(plan, left > right ? Action::RotateLeft : Action::RotateRight, 3);
-  t.reasoning = why + "No direction in view is open enough to walk, so I turn a quarter to look for a way out.";
+  t.reasoning =
+      why +
+      "No direction in view is open enough to walk, so I turn a quarter to look for a way out.";
   return t;
 }
 

@@ -13,7 +13,9 @@ std::string describe_bearing(double bearing_deg) {
   return buf;
 }
 
-std::string describe_distance(double distance_m) { return fixed1(distance_m) + " m"; }
+std::string describe_distance(double distance_m) {
+  return fixed1(distance_m) + " m";
+}
 
 std::string fixed1(double v) {
   char buf[32];

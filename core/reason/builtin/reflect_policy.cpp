@@ -48,19 +48,23 @@ Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
   const double wanted = exploiting ? in.target_before->bearing_deg : 0.0;
   std::vector<Action>& s = t.decision;
 
-  const std::string failed = "My decision was " + actions_text(in.failed_thought.decision) +
-                             (in.failed_thought.reasoning.empty() ? "" : " (\"" + in.failed_thought.reasoning + "\")");
-  t.description = "Hindrance: " + std::string(hindrance_name(in.hindrance.kind)) + ", " + in.hindrance.detail +
-                  ". " + failed + ". Now the floor ahead is clear for " + describe_distance(now.ahead_clear_m) + ".";
+  const std::string failed =
+      "My decision was " + actions_text(in.failed_thought.decision) +
+      (in.failed_thought.reasoning.empty() ? "" : " (\"" + in.failed_thought.reasoning + "\")");
+  t.description = "Hindrance: " + std::string(hindrance_name(in.hindrance.kind)) + ", " +
+                  in.hindrance.detail + ". " + failed + ". Now the floor ahead is clear for " +
+                  describe_distance(now.ahead_clear_m) + ".";
 
   std::string cause, fix;
   switch (in.hindrance.kind) {
     case HindranceKind::BlockedMove: {
       cause = in.before.free_space.ahead_clear_m >= 0.5
                   ? "Depth showed " + describe_distance(in.before.free_space.ahead_clear_m) +
-                        " clear ahead, yet my body hit something: an obstacle low or beside my path that the "
+                        " clear ahead, yet my body hit something: an obstacle low or beside my "
+                        "path that the "
                         "straight corridor missed."
-                  : "I moved although depth showed only " + describe_distance(in.before.free_space.ahead_clear_m) +
+                  : "I moved although depth showed only " +
+                        describe_distance(in.before.free_space.ahead_clear_m) +
                         " clear ahead, too little for my step and body.";
       const int gap = best_gap(now, wanted, p.open_gap_m);
       if (gap >= 0) {
@@ -72,14 +76,15 @@ Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
           const auto back = turn_towards(-b);
           s.insert(s.end(), back.begin(), back.end());
         }
-        fix = "The gap " + describe_bearing(b) + " is open for " + describe_distance(now.free_m[size_t(gap)]) +
-              "; I go through it" + (exploiting ? " and turn back toward the " + in.target_before->category : "") + ".";
+        fix = "The gap " + describe_bearing(b) + " is open for " +
+              describe_distance(now.free_m[size_t(gap)]) + "; I go through it" +
+              (exploiting ? " and turn back toward the " + in.target_before->category : "") + ".";
       } else {
         const double sign = side_openness(now, 1) >= side_openness(now, -1) ? 1 : -1;
         append(s, sign > 0 ? Action::RotateRight : Action::RotateLeft, 3);
         append(s, Action::MoveAhead, 1);
-        fix = std::string("No gap is open in view, so I turn a quarter to the ") + (sign > 0 ? "right" : "left") +
-              ", the more open side, and step on.";
+        fix = std::string("No gap is open in view, so I turn a quarter to the ") +
+              (sign > 0 ? "right" : "left") + ", the more open side, and step on.";
       }
       break;
     }
@@ -98,7 +103,8 @@ Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
       } else {
         cause = "My exploration plans kept me in the same spot.";
         append(s, Action::RotateRight, 6);
-        const int moves = std::max(1, int((now.free_m.empty() ? 1.0 : now.ahead_clear_m) / 0.25) - 2);
+        const int moves =
+            std::max(1, int((now.free_m.empty() ? 1.0 : now.ahead_clear_m) / 0.25) - 2);
         append(s, Action::MoveAhead, std::min(moves, 4));
         fix = "I turn around and leave this spot the way that is open.";
       }
@@ -109,12 +115,14 @@ Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
       const double sign = side_openness(now, 1) >= side_openness(now, -1) ? 1 : -1;
       append(s, sign > 0 ? Action::RotateRight : Action::RotateLeft, 2);
       append(s, Action::MoveAhead, 2);
-      fix = std::string("I commit to the ") + (sign > 0 ? "right" : "left") + " and move on before deciding again.";
+      fix = std::string("I commit to the ") + (sign > 0 ? "right" : "left") +
+            " and move on before deciding again.";
       break;
     }
   }
   // A plan that starts by walking into what just blocked it is no correction.
-  if (!s.empty() && s.front() == Action::MoveAhead && !clear_to_move(now, p.exploit)) s.insert(s.begin(), Action::RotateRight);
+  if (!s.empty() && s.front() == Action::MoveAhead && !clear_to_move(now, p.exploit))
+    s.insert(s.begin(), Action::RotateRight);
   t.reasoning = cause + " " + fix;
   return t;
 }

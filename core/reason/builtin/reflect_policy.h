@@ -10,8 +10,8 @@
 namespace cogddn::core {
 
 struct ReflectParams {
-  double open_gap_m = 1.0;   // a gap this free is a way around
-  int detour_moves = 2;      // MoveAheads through a gap before turning back
+  double open_gap_m = 1.0;  // a gap this free is a way around
+  int detour_moves = 2;     // MoveAheads through a gap before turning back
   ExploitParams exploit;
 };
 

@@ -20,13 +20,6 @@ option(COGDDN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_library(cogddn_warnings INTERFACE)
 target_compile_options(cogddn_warnings INTERFACE -Wall -Wextra -Werror)
 
-# nlohmann/json and the standard headers nearly every file includes, parsed once per target:
-# most of a file's compile time was spent in them.
-function(cogddn_precompile target)
-  target_precompile_headers(${target} PRIVATE <nlohmann/json.hpp> <algorithm> <functional> <map>
-                            <memory> <optional> <string> <vector>)
-endfunction()
-
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)

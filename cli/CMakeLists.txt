@@ -7,5 +7,4 @@ target_link_libraries(cogddn_agent_flags PUBLIC cogddn_core CLI11::CLI11 PRIVATE
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX "/cli/agent_flags\\.cpp$")
 add_executable(cogddn ${cli_sources})
-cogddn_precompile(cogddn)
 target_link_libraries(cogddn PRIVATE cogddn_agent_flags cogddn_web cogddn_sim cogddn_core cogddn_warnings CLI11::CLI11)

@@ -1,7 +1,6 @@
 # cogddn::core — the CogDDN runtime. No GL, no UI, nothing from sim/.
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(cogddn_core STATIC ${core_sources})
-cogddn_precompile(cogddn_core)
 target_include_directories(cogddn_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cogddn_core PRIVATE COGDDN_ASSETS_DIR="${COGDDN_ASSETS_DIR}")
 target_link_libraries(cogddn_core

@@ -3,7 +3,6 @@ file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 # The GLFW window context is its own library: the CLI and the server must not need libGL.
 list(FILTER sim_sources EXCLUDE REGEX "/render/glfw/")
 add_library(cogddn_sim STATIC ${sim_sources})
-cogddn_precompile(cogddn_sim)
 target_include_directories(cogddn_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogddn_sim
   PUBLIC cogddn_core

@@ -21,7 +21,6 @@ set_target_properties(cogddn_imgui PROPERTIES
 file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER studio_sources EXCLUDE REGEX "/studio/(app|main)\\.cpp$")
 add_library(cogddn_studio_lib STATIC ${studio_sources})
-cogddn_precompile(cogddn_studio_lib)
 target_include_directories(cogddn_studio_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogddn_studio_lib
   PUBLIC cogddn_sim_glfw cogddn_sim cogddn_core cogddn_imgui

@@ -17,7 +17,6 @@ add_custom_command(
   VERBATIM)
 
 add_library(cogddn_web STATIC ${web_sources} ${web_embedded_cpp})
-cogddn_precompile(cogddn_web)
 target_include_directories(cogddn_web PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cogddn_web PRIVATE COGDDN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cogddn_web

@@ -92,7 +92,31 @@ void print_step(const core::StepRecord& r) {
   std::printf("\n");
 }
 
-void run_command(const RunOptions& o, const AgentFlags& flags) {
+// --start x,z[,yaw,horizon]: two or four numbers, nothing else.
+core::Pose parse_start(const std::string& text) {
+  const std::vector<std::string> parts = split_list(text);
+  std::vector<double> v;
+  for (const std::string& p : parts) {
+    size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(p, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != p.size())
+      throw CommandError{"--start: \"" + p + "\" is not a number (expected x,z[,yaw,horizon])"};
+    v.push_back(x);
+  }
+  if (v.size() != 2 && v.size() != 4)
+    throw CommandError{"--start: expected x,z or x,z,yaw,horizon, got " + std::to_string(v.size()) +
+                       " values in \"" + text + "\""};
+  const int yaw = v.size() == 4 ? int(v[2]) : 0, horizon = v.size() == 4 ? int(v[3]) : 0;
+  return core::Pose{{v[0], v[1]}, core::wrap_yaw(yaw), horizon};
+}
+
+// What the flags ask to run.
+sim::RunRequest run_request(const RunOptions& o, const AgentFlags& flags) {
   sim::RunRequest req;
   req.house = !o.house.empty() ? o.house : "gen:" + std::to_string(o.seed < 0 ? 0 : o.seed);
   req.demand = o.demand;
@@ -100,14 +124,42 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
   req.max_steps = o.max_steps;
   req.seed = uint64_t(o.seed < 0 ? 0 : o.seed);
   req.agent = agent_config_from_flags(flags);
-  if (!o.start.empty()) {
-    double x, z;
-    int yaw = 0, horizon = 0;
-    if (std::sscanf(o.start.c_str(), "%lf,%lf,%d,%d", &x, &z, &yaw, &horizon) < 2)
-      throw CommandError{"--start: expected x,z[,yaw,horizon], got \"" + o.start + "\""};
-    req.start = core::Pose{{x, z}, core::wrap_yaw(yaw), horizon};
-  }
+  if (!o.start.empty()) req.start = parse_start(o.start);
+  return req;
+}
 
+// An interactive run reads the live store (core/kb/kb_reader.h) and stores its reflections;
+// a failed write lands in `error`. No --kb: none.
+sim::KbBinding live_kb(const std::string& path, std::string& error) {
+  if (path.empty()) return sim::KbBinding::none();
+  auto s = core::KbStore::open(path);
+  if (!s) throw CommandError{s.error().message()};
+  std::shared_ptr<core::KbStore> store = std::move(s).value();
+  auto retriever = core::KbRetriever::open(*store);
+  if (!retriever) throw CommandError{retriever.error().message()};
+  return sim::KbBinding::live(store, std::move(retriever).value(), [&error](const auto& ids) {
+    if (!ids) error = ids.error().message();
+  });
+}
+
+// run.json's outcome.
+core::Json outcome_json(const core::EpisodeOutcome& out) {
+  return {{"outcome",
+           {{"steps", out.steps},
+            {"nsr", out.score.navigation_success},
+            {"ssr", out.score.selection_success},
+            {"spl", out.score.spl},
+            {"path_length_m", out.end.path_length_m},
+            {"shortest_length_m", out.end.shortest_length_m},
+            {"nearest_goal_m", out.score.nearest_goal_m},
+            {"failure", core::failure_reason_name(out.failure)},
+            {"kb_written", out.experiences.size()},
+            {"wall_ms", out.wall_ms},
+            {"usage", core::usage_to_json(core::sum_usage(out))}}}};
+}
+
+void run_command(const RunOptions& o, const AgentFlags& flags) {
+  sim::RunRequest req = run_request(o, flags);
   sim::RunFactorySpec fspec;
   fspec.asset_db = o.asset_db;
   fspec.mesh_models = !o.primitives;
@@ -117,36 +169,27 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
   if (!world) throw CommandError{world.error().message()};
 
   const std::string dir = o.out.empty() ? core::new_run_dir("runs", o.demand) : o.out;
-  auto recorder = sim::RunRecorder::create(dir, world->house);
-  if (!recorder) throw CommandError{recorder.error().message()};
-  sim::RunRecorder& rec = **recorder;
-  req.frame_path_prefix = rec.frame_prefix();
+  req.frame_path_prefix = sim::RunRecorder::frame_prefix_of(dir);
 
-  // An interactive run reads the live store (core/kb/kb_reader.h) and stores its reflections.
-  sim::KbBinding kb;
   std::string kb_error;
-  if (!o.kb.empty()) {
-    auto s = core::KbStore::open(o.kb);
-    if (!s) throw CommandError{s.error().message()};
-    std::shared_ptr<core::KbStore> store = std::move(s).value();
-    auto retriever = core::KbRetriever::open(*store);
-    if (!retriever) throw CommandError{retriever.error().message()};
-    kb = sim::KbBinding::live(store, std::move(retriever).value(), [&kb_error](const auto& ids) {
-      if (!ids) kb_error = ids.error().message();
-    });
-  }
+  const sim::KbBinding kb = live_kb(o.kb, kb_error);
   auto prepared = (*factory)->prepare_in(*world, req, kb);
   if (!prepared) throw CommandError{prepared.error().message()};
   const core::EpisodeSpec spec = prepared->parts.spec;
+  // Only now, so that a run that could not be assembled leaves no folder behind.
+  auto recorder = sim::RunRecorder::create(dir, world->house);
+  if (!recorder) throw CommandError{recorder.error().message()};
+  sim::RunRecorder& rec = **recorder;
 
   std::string goals;
   for (const std::string& g : spec.goal_categories) goals += (goals.empty() ? "" : ", ") + g;
-  std::printf(
-      "house %s, demand \"%s\"\n  goals (for scoring only; the agent never sees them): %s%s\n  "
-      "start %s, agent %s\n",
-      spec.house.c_str(), spec.demand.c_str(), goals.c_str(),
-      prepared->goals_inferred ? " (inferred by the matcher)" : "",
-      core::to_string(spec.start).c_str(), core::agent_config_to_json(req.agent).dump().c_str());
+  if (!o.quiet)
+    std::printf(
+        "house %s, demand \"%s\"\n  goals (for scoring only; the agent never sees them): %s%s\n  "
+        "start %s, agent %s\n",
+        spec.house.c_str(), spec.demand.c_str(), goals.c_str(),
+        prepared->goals_inferred ? " (inferred by the matcher)" : "",
+        core::to_string(spec.start).c_str(), core::agent_config_to_json(req.agent).dump().c_str());
   if (auto st = rec.start(sim::run_header(spec, prepared->goals_inferred, req.agent)); !st)
     throw CommandError{st.error().message()};
 
@@ -164,19 +207,7 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
   if (kb.sink && !out.experiences.empty()) kb.sink(out.experiences);
   if (!kb_error.empty()) throw CommandError{kb_error};
 
-  const core::Json outcome = {{"outcome",
-                               {{"steps", out.steps},
-                                {"nsr", out.score.navigation_success},
-                                {"ssr", out.score.selection_success},
-                                {"spl", out.score.spl},
-                                {"path_length_m", out.end.path_length_m},
-                                {"shortest_length_m", out.end.shortest_length_m},
-                                {"nearest_goal_m", out.score.nearest_goal_m},
-                                {"failure", core::failure_reason_name(out.failure)},
-                                {"kb_written", out.experiences.size()},
-                                {"wall_ms", out.wall_ms},
-                                {"usage", core::usage_to_json(core::sum_usage(out))}}}};
-  if (auto st = rec.finish(spec.goal_categories, outcome); !st)
+  if (auto st = rec.finish(spec.goal_categories, outcome_json(out)); !st)
     throw CommandError{st.error().message()};
   std::printf("\n%s after %d steps: NSR %d, SSR %d, SPL %.3f (path %.2f m, shortest %.2f m)%s%s\n",
               out.score.navigation_success ? "SUCCESS" : "FAILED", out.steps,
@@ -194,9 +225,11 @@ void run_command(const RunOptions& o, const AgentFlags& flags) {
 void add_run_commands(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run one episode and print its chain of thought");
-  run->add_option("--seed", o->seed, "Generate the house from this seed (gen:N)");
+  auto* seed = run->add_option("--seed", o->seed, "Generate the house from this seed (gen:N)")
+                   ->check(CLI::NonNegativeNumber);
   run->add_option("--house", o->house,
-                  "House reference: gen:N, a ProcTHOR .json, or houses.jsonl.gz#i");
+                  "House reference: gen:N, a ProcTHOR .json, or houses.jsonl.gz#i")
+      ->excludes(seed);
   run->add_option("--demand", o->demand, "The need in plain words, e.g. \"I am thirsty\"")
       ->required();
   run->add_option("--goals", o->goals,

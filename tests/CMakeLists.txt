@@ -12,9 +12,7 @@ function(cogddn_test_binary name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE cogddn_warnings GTest::gtest_main GTest::gmock)
-  cogddn_precompile(${name})
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
-  target_compile_definitions(${name} PRIVATE ${COGDDN_TEST_DEFINES})
+    target_compile_definitions(${name} PRIVATE ${COGDDN_TEST_DEFINES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # GCC 12 misreports -Wmaybe-uninitialized inside std::regex's std::function members when
   # built with -fsanitize=address (scripts/sanitize.sh); plain builds keep the warning.
@@ -82,3 +80,8 @@ target_link_libraries(golden_tests PRIVATE cogddn_sim)
 target_compile_definitions(golden_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>"
                            COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(golden_tests cogddn)
+
+# The command line as a new user meets it (tests/cli).
+cogddn_test_binary(cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+target_compile_definitions(cli_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>")
+add_dependencies(cli_tests cogddn)

@@ -20,6 +20,8 @@ const char* api_error_type(int status) {
       return "conflict";
     case 411:
       return "length_required";
+    case 412:
+      return "precondition_failed";
     case 413:
       return "payload_too_large";
     case 414:
@@ -67,6 +69,10 @@ ApiError payload_too_large(std::string message) {
 ApiError unprocessable(std::string message) {
   return make(422, std::move(message));
 }
+ApiError precondition_failed(std::string message) {
+  return make(412, std::move(message));
+}
+
 ApiError precondition_required(std::string message) {
   return make(428, std::move(message));
 }

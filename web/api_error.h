@@ -29,6 +29,7 @@ ApiError not_found(std::string message);              // 404
 ApiError conflict(std::string message);               // 409
 ApiError payload_too_large(std::string message);      // 413
 ApiError unprocessable(std::string message);          // 422: a field or parameter has a bad value
+ApiError precondition_failed(std::string message);    // 412
 ApiError precondition_required(std::string message);  // 428
 ApiError unavailable(std::string message);            // 503
 ApiError internal_error(std::string message);         // 500

@@ -1,5 +1,6 @@
 #include "web/request_io.h"
 
+#include <algorithm>
 #include <charconv>
 
 namespace cogddn::web {
@@ -67,21 +68,38 @@ ApiResult<int64_t> id_segment(const std::string& segment, const char* what, int6
   return int64_t(*v);
 }
 
-ApiResult<std::optional<int64_t>> if_match_revision(const httplib::Request& req) {
+ApiResult<IfMatch> if_match_revision(const httplib::Request& req) {
   if (!req.has_header("If-Match"))
     return precondition_required(
         "this change needs an If-Match header with the entry's ETag (its revision), so that a "
         "stale edit cannot overwrite another one");
-  // get_header_value returns a copy: keep it alive while `v` looks into it.
+  // get_header_value returns a copy: keep it alive while the views look into it.
   const std::string header = req.get_header_value("If-Match");
-  std::string_view v = trim(header);
-  if (v == "*") return std::optional<int64_t>{};
-  if (v.substr(0, 2) == "W/") v.remove_prefix(2);
-  if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-  const auto rev = parse_long(v);
-  if (!rev || *rev < 1)
-    return bad_request("If-Match: \"" + header + "\" is not an entry revision such as \"3\"");
-  return std::optional<int64_t>{int64_t(*rev)};
+  if (trim(header) == "*") return IfMatch{};
+  // HTTP allows a list of ETags ("1", "2"): the condition holds when any of them is current.
+  IfMatch out;
+  std::string_view rest = header;
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    std::string_view tag = trim(rest.substr(0, comma));
+    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    const std::string shown(tag);
+    if (tag.substr(0, 2) == "W/") tag.remove_prefix(2);
+    if (tag.size() >= 2 && tag.front() == '"' && tag.back() == '"')
+      tag = tag.substr(1, tag.size() - 2);
+    const auto rev = parse_long(tag);
+    if (!rev || *rev < 1)
+      return bad_request("If-Match: " + shown + " is not an entry revision such as \"3\"");
+    out.revisions.push_back(int64_t(*rev));
+  }
+  if (out.revisions.empty())
+    return bad_request("If-Match: empty; give the entry's ETag, e.g. \"3\"");
+  return out;
+}
+
+bool IfMatch::allows(int64_t revision) const {
+  return revisions.empty() ||
+         std::find(revisions.begin(), revisions.end(), revision) != revisions.end();
 }
 
 std::string revision_etag(int64_t revision) {

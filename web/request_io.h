@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <httplib.h>
 
@@ -28,9 +29,15 @@ ApiResult<bool> flag_param(const httplib::Request& req, const char* name, bool f
 // An id path segment as an integer >= `min`; 404 (naming `what`) when it is not one.
 ApiResult<int64_t> id_segment(const std::string& segment, const char* what, int64_t min = 1);
 
-// The revision an If-Match header names ("3", "\"3\"" or W/"3"). nullopt for "*" (any
-// revision); 428 when the header is missing, 400 when it is not a revision.
-ApiResult<std::optional<int64_t>> if_match_revision(const httplib::Request& req);
+// The revisions an If-Match header names: one ("3", "\"3\"", W/"3") or a list ("1", "2");
+// none for "*" (any revision).
+struct IfMatch {
+  std::vector<int64_t> revisions;  // empty: any
+  // Whether an entry at `revision` meets the condition.
+  bool allows(int64_t revision) const;
+};
+// 428 when the header is missing, 400 when a part of it is not a revision.
+ApiResult<IfMatch> if_match_revision(const httplib::Request& req);
 
 // The ETag of a revision: "\"3\"".
 std::string revision_etag(int64_t revision);

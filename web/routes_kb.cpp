@@ -23,11 +23,20 @@ Reply entry_reply(const core::KbEntry& e, int status = 200) {
       .with_header("ETag", revision_etag(e.revision));
 }
 
+// A failed If-Match is 412 Precondition Failed, with the revision the entry is at now.
 ApiError stale(const core::KbError& error) {
-  ApiError e = from_kb_error(error);
-  if (error.kind == core::KbErrorKind::Conflict)
-    e.message += "; read it again and re-apply the change";
+  if (error.kind != core::KbErrorKind::Conflict) return from_kb_error(error);
+  ApiError e = precondition_failed(error.message() + "; read it again and re-apply the change");
+  e.details["current_revision"] = error.current_revision;
   return e;
+}
+
+// Names what an If-Match asked for ("revision 3", "revisions 1, 2").
+std::string asked_revisions(const IfMatch& m) {
+  std::string out = m.revisions.size() == 1 ? "revision " : "revisions ";
+  for (size_t i = 0; i < m.revisions.size(); ++i)
+    out += (i ? ", " : "") + std::to_string(m.revisions[i]);
+  return out;
 }
 
 Answer list_entries(ServerContext& ctx, const Call& call) {
@@ -113,16 +122,16 @@ Answer patch_entry(ServerContext& ctx, const Call& call) {
   if (!current) return current.error();
   auto expected = if_match_revision(call.req);
   if (!expected) return expected.error();
-  if (*expected && **expected != current->revision)
+  if (!expected->allows(current->revision))
     return stale({core::KbErrorKind::Conflict, "entry " + call.param(0),
-                  "If-Match names revision " + std::to_string(**expected) +
+                  "If-Match names " + asked_revisions(*expected) +
                       ", but the entry is at revision " + std::to_string(current->revision),
                   current->revision});
   auto body = json_object_body(call.req);
   if (!body) return body.error();
   auto patched = core::apply_kb_entry_patch(*current, *body);
   if (!patched) return from_error(patched.error());
-  auto stored = (*store)->update(*patched, expected->value_or(current->revision));
+  auto stored = (*store)->update(*patched, current->revision);
   if (!stored) return stale(stored.error());
   return entry_reply(*stored);
 }
@@ -134,7 +143,14 @@ Answer delete_entry(ServerContext& ctx, const Call& call) {
   if (!current) return current.error();
   auto expected = if_match_revision(call.req);
   if (!expected) return expected.error();
-  if (auto st = (*store)->remove(current->id, *expected); !st) return stale(st.error());
+  if (!expected->allows(current->revision))
+    return stale({core::KbErrorKind::Conflict, "entry " + call.param(0),
+                  "If-Match names " + asked_revisions(*expected) +
+                      ", but the entry is at revision " + std::to_string(current->revision),
+                  current->revision});
+  const std::optional<int64_t> at =
+      expected->revisions.empty() ? std::nullopt : std::optional<int64_t>(current->revision);
+  if (auto st = (*store)->remove(current->id, at); !st) return stale(st.error());
   return Reply::no_content();
 }
 

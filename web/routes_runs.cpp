@@ -187,7 +187,10 @@ Answer create_run(ServerContext& ctx, const Call& call) {
       store_entries(std::move(entries));
     };
   auto prepared = ctx.factory->prepare_in(*world, rb.request, kb);
-  if (!prepared) return from_error(prepared.error());
+  if (!prepared) {
+    if (log) log->discard();  // a run that could not be made leaves no folder behind
+    return from_error(prepared.error());
+  }
 
   RunDescription d;
   d.id = *id;

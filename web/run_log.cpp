@@ -42,6 +42,13 @@ core::Status RunLog::open_dir() {
   return core::Ok{};
 }
 
+void RunLog::discard() {
+  if (writer_) writer_->discard();
+  writer_.reset();
+  std::lock_guard<std::mutex> lock(mu_);
+  dir_.clear();
+}
+
 void RunLog::set_header(const core::Json& header) {
   header_ = header;
   if (writer_)

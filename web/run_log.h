@@ -37,6 +37,8 @@ class RunLog {
   void rebase_frame_paths(std::vector<core::KbEntry>& entries) const;
   // The directory of the current episode.
   std::string dir() const;
+  // Removes the first episode's directory: for a run whose creation failed after opening it.
+  void discard();
   // The first write error, if any (later ones are dropped: the run goes on in memory).
   std::string error() const;
 

@@ -152,10 +152,17 @@ void Server::configure() {
   // the 30 s read timeout per request (a few such clients stall every handler). The body is
   // left unread, so the connection must not be reused: "Connection: close".
   const size_t body_limit = sp.payload_limit_bytes;
+  // `curl -d` (the docs' examples) labels a JSON body application/x-www-form-urlencoded;
+  // Debian's compiled cpp-httplib refuses such bodies over 8 KiB with a 413 (its own form
+  // limit). The routes read JSON whatever the label says, so the label is corrected first.
   h.set_pre_routing_handler([body_limit](const httplib::Request& req, httplib::Response& res) {
     httplib::Headers& headers = const_cast<httplib::Request&>(req).headers;
     if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding"))
       headers.emplace("Content-Length", "0");
+    if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) {
+      headers.erase("Content-Type");
+      headers.emplace("Content-Type", "application/json");
+    }
     if (!declares_too_large_body(req, body_limit))
       return httplib::Server::HandlerResponse::Unhandled;
     headers.erase("Connection");

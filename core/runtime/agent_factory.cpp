@@ -61,13 +61,10 @@ GoalLookup goals_for_demand(const std::string& demand, const DemandMatcher& matc
     for (const Instruction& i : set->items())
       if (i.text == demand) return {i.categories, false};
   }
+  // The matcher's calibrated threshold: a demand nothing passes has no goal (never a guess).
   GoalLookup out{{}, true};
   for (const CategoryScore& s : matcher.analyze(demand).ranked)
     if (s.score >= matcher.threshold()) out.categories.push_back(s.category);
-  if (out.categories.empty()) {
-    const auto ranked = matcher.analyze(demand).ranked;
-    if (!ranked.empty()) out.categories.push_back(ranked.front().category);
-  }
   return out;
 }
 

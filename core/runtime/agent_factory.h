@@ -31,8 +31,8 @@ struct AgentContext {
 Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const AgentContext& context);
 
 // The goal categories for a free-form demand: those the instruction sets list for it
-// (exact text), else the matcher's categories that pass its threshold. `inferred` says
-// which it was.
+// (exact text), else the matcher's categories that pass its threshold (none when it refuses
+// every category). `inferred` says which it was.
 struct GoalLookup {
   std::vector<std::string> categories;
   bool inferred = false;

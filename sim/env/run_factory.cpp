@@ -66,13 +66,6 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
   for (const std::string& g : spec.goal_categories)
     if (!core::CategoryTable::builtin().find(g))
       return core::Error{"goals", "unknown category \"" + g + "\""};
-  if (spec.goal_categories.empty()) {
-    auto matcher = core::shared_matcher(request.agent.train_instructions);
-    if (!matcher) return matcher.error();
-    const core::GoalLookup goals = core::goals_for_demand(request.demand, **matcher);
-    spec.goal_categories = goals.categories;
-    out.goals_inferred = goals.inferred;
-  }
   if (request.start) {
     if (!world.occupancy->is_free(request.start->position))
       return core::Error{"start", "the agent cannot stand at " + core::to_string(*request.start)};
@@ -81,6 +74,17 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
     auto start = default_start(world, request.seed);
     if (!start) return start.error();
     spec.start = *start;
+  }
+  if (spec.goal_categories.empty()) {
+    auto matcher = core::shared_matcher(request.agent.train_instructions);
+    if (!matcher) return matcher.error();
+    const core::GoalLookup goals = core::goals_for_demand(request.demand, **matcher);
+    if (goals.categories.empty())
+      return core::Error{"demand", "nothing in the category table satisfies \"" + request.demand +
+                                       "\" (the matcher refuses every category); give goals to "
+                                       "run it anyway"};
+    spec.goal_categories = goals.categories;
+    out.goals_inferred = goals.inferred;
   }
 
   RenderSetup setup{meshes_, spec_.camera, OsMesaSpec{spec_.single_threaded_gl}};

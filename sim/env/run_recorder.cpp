@@ -24,13 +24,28 @@ core::Json run_header(const core::EpisodeSpec& spec, bool goals_inferred,
 
 core::Result<std::unique_ptr<RunRecorder>> RunRecorder::create(const std::string& dir,
                                                                std::shared_ptr<const House> house) {
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(dir, ec);
   auto writer = core::RunWriter::create(dir);
   if (!writer) return writer.error();
-  return std::unique_ptr<RunRecorder>(new RunRecorder(std::move(writer).value(), std::move(house)));
+  return std::unique_ptr<RunRecorder>(
+      new RunRecorder(std::move(writer).value(), std::move(house), !existed));
 }
 
-std::string RunRecorder::frame_prefix() const {
-  return std::filesystem::absolute(writer_->frame_prefix()).string();
+std::string RunRecorder::frame_prefix_of(const std::string& dir) {
+  return std::filesystem::absolute(std::filesystem::path(dir) / "frames").string() + "/";
+}
+
+void RunRecorder::discard() {
+  const std::filesystem::path dir = writer_->dir();
+  writer_.reset();  // closes trace.jsonl
+  std::error_code ec;
+  if (made_dir_) {
+    std::filesystem::remove_all(dir, ec);
+    return;
+  }
+  for (const char* name : {"frames", "trace.jsonl", "run.json", "topdown.png"})
+    std::filesystem::remove_all(dir / name, ec);
 }
 
 core::Status RunRecorder::start(const core::Json& header) {

@@ -31,7 +31,12 @@ class RunRecorder {
 
   const std::string& dir() const { return writer_->dir(); }
   // Absolute "<dir>/frames/": the agent's frame_path_prefix, so reflections name real files.
-  std::string frame_prefix() const;
+  std::string frame_prefix() const { return frame_prefix_of(dir()); }
+  // The same for a directory not created yet (a run is assembled before its folder exists).
+  static std::string frame_prefix_of(const std::string& dir);
+  // Removes what create() made (the folder itself when it did not exist before): for a run
+  // that failed before its first step.
+  void discard();
   // Writes run.json before the first step.
   core::Status start(const core::Json& header);
   // Appends a completed record to trace.jsonl and its frame to frames/.
@@ -40,10 +45,12 @@ class RunRecorder {
   core::Status finish(const std::vector<std::string>& goal_categories, const core::Json& outcome);
 
  private:
-  RunRecorder(std::unique_ptr<core::RunWriter> writer, std::shared_ptr<const House> house)
-      : writer_(std::move(writer)), house_(std::move(house)) {}
+  RunRecorder(std::unique_ptr<core::RunWriter> writer, std::shared_ptr<const House> house,
+              bool made_dir)
+      : writer_(std::move(writer)), house_(std::move(house)), made_dir_(made_dir) {}
   std::unique_ptr<core::RunWriter> writer_;
   std::shared_ptr<const House> house_;
+  bool made_dir_ = false;
   std::vector<core::Pose> trajectory_;
 };
 

@@ -130,12 +130,12 @@ async function main() {
     });
     const page = context.pages()[0] || await context.newPage();
     page.on('pageerror', (e) => pageErrors.push(String(e)));
-    // Every console error counts but the browser's note of the stale save's 409 (whose
+    // Every console error counts but the browser's note of the stale save's 412 (whose
     // answer is checked below).
     let conflictNotes = 0;
     page.on('console', (m) => {
       if (m.type() !== 'error') return;
-      if (m.text().includes('status of 409') && conflictNotes++ === 0) return;
+      if (m.text().includes('status of 412') && conflictNotes++ === 0) return;
       pageErrors.push('console: ' + m.text());
     });
     page.on('response', (r) => {
@@ -242,7 +242,7 @@ async function main() {
 
     check(pageErrors.length === 0, 'no script errors in the page' + (pageErrors.length ? ': ' + pageErrors.join('; ') : ''));
     // The one refusal the studio provoked on purpose: the stale save.
-    const unexpected = failedResponses.filter((f) => f !== `PATCH /v1/kb/entries/${entryId} 409`);
+    const unexpected = failedResponses.filter((f) => f !== `PATCH /v1/kb/entries/${entryId} 412`);
     check(unexpected.length === 0 && failedResponses.length === 1,
       'the page received no error answers but the stale save\'s 409' + (unexpected.length ? ': ' + unexpected.join('; ') : ''));
   } finally {

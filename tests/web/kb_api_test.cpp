@@ -1,5 +1,5 @@
 // /v1/kb through a real HTTP client: create, list with filters and paging, get with its
-// ETag, merge-patch and delete guarded by If-Match (428 without it, 409 when stale), and
+// ETag, merge-patch and delete guarded by If-Match (428 without it, 412 when stale), and
 // nearest-neighbour queries.
 #include "tests/web/web_test_support.h"
 
@@ -161,7 +161,7 @@ TEST_F(KbApi, TwoEditorsCannotOverwriteEachOther) {
   ASSERT_EQ(first->status, 200);
   auto second = bob->Patch(path(id).c_str(), {{"If-Match", etag}}, R"({"reasoning": "Bob's"})",
                            "application/merge-patch+json");
-  const core::Json e = expect_error(second, 409, "conflict");
+  const core::Json e = expect_error(second, 412, "precondition_failed");
   EXPECT_EQ(e["current_revision"], 2);
   EXPECT_EQ(test::body_json(c_->Get(path(id).c_str()))["reasoning"], "Alice's");
 }
@@ -170,13 +170,23 @@ TEST_F(KbApi, DeleteNeedsTheCurrentRevision) {
   const int64_t id = add(entry("I am thirsty", "Cup", 10));
   expect_error(remove(id, ""), 428, "precondition_required");
   ASSERT_EQ(patch(id, {{"demand", "changed"}}, "\"1\"")->status, 200);
-  const core::Json e = expect_error(remove(id, "\"1\""), 409, "conflict");
+  const core::Json e = expect_error(remove(id, "\"1\""), 412, "precondition_failed");
   EXPECT_EQ(e["current_revision"], 2);
   auto r = remove(id, "\"2\"");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 204);
   expect_error(c_->Get(path(id).c_str()), 404, "not_found");
   expect_error(remove(id, "\"2\""), 404, "not_found");
+}
+
+TEST_F(KbApi, AnIfMatchListHoldsWhenAnyOfItsRevisionsIsCurrent) {
+  const int64_t id = add(entry("I am thirsty", "Cup", 10));
+  EXPECT_EQ(patch(id, {{"demand", "listed"}}, "\"7\", \"1\"")->status, 200);  // now at 2
+  const core::Json e = expect_error(patch(id, {{"demand", "x"}}, "\"1\", \"3\""), 412);
+  EXPECT_EQ(e["current_revision"], 2);
+  EXPECT_NE(e["message"].get<std::string>().find("revisions 1, 3"), std::string::npos) << e;
+  const core::Json bad = expect_error(patch(id, {{"demand", "x"}}, "\"2\", soon"), 400);
+  EXPECT_EQ(bad["message"], "If-Match: soon is not an entry revision such as \"3\"") << bad;
 }
 
 TEST_F(KbApi, NearestFindsTheClosestSituation) {

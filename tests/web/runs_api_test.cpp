@@ -353,6 +353,36 @@ TEST_F(RunsApi, AnInlineProcthorHouseRuns) {
   EXPECT_NE(e["message"].get<std::string>().find("house.procthor"), std::string::npos);
 }
 
+TEST_F(RunsApi, ADemandNothingSatisfiesIsRefusedUnlessGoalsAreGiven) {
+  auto c = server_->client();
+  const core::Json e = expect_error(
+      post_json(*c, "/v1/runs",
+                {{"house", {{"ref", "gen:3"}}}, {"demand", "I want to fly to the moon"}}),
+      422);
+  EXPECT_NE(e["message"].get<std::string>().find("nothing in the category table"),
+            std::string::npos)
+      << e;
+  EXPECT_FALSE(create(*c, {{"house", {{"ref", "gen:3"}}},
+                           {"demand", "I want to fly to the moon"},
+                           {"goals", {"Television"}}})
+                   .empty());
+}
+
+// As `curl -d @house.json` sends it: labelled as a form, larger than cpp-httplib's 8 KiB
+// form limit.
+TEST_F(RunsApi, AJsonBodyLabelledAsAFormIsReadAsJsonWhateverItsSize) {
+  auto house = sim::load_house_ref("gen:3", sim::AssetResolver());
+  ASSERT_TRUE(house.ok());
+  const core::Json body = {{"house", {{"procthor", sim::house_to_json(*house)}}},
+                           {"demand", "I want to watch the news"},
+                           {"max_steps", 10}};
+  ASSERT_GT(body.dump().size(), 16u * 1024);
+  auto c = server_->client();
+  auto r = c->Post("/v1/runs", body.dump(), "application/x-www-form-urlencoded");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 201) << r->body;
+}
+
 TEST_F(RunsApi, SeveralClientsStepDifferentRunsAtOnce) {
   constexpr int kRuns = 4, kSteps = 6;
   std::vector<std::string> ids;
@@ -454,6 +484,24 @@ TEST(RunsApiFiles, RunDirectoriesStayInsideTheRunsFolder) {
   auto finished = core::read_json_file(second + "/run.json");
   ASSERT_TRUE(finished.ok());
   EXPECT_TRUE((*finished).contains("outcome"));
+}
+
+TEST(RunsApiFiles, AFailedCreationLeavesNoFolderBehind) {
+  TempDir dir;
+  ServerSpec spec = test::test_spec(dir);
+  spec.runs_dir = dir / "runs";
+  TestServer s(spec);
+  auto c = s.client();
+  core::Json blocked = thirsty();
+  blocked["start"] = {{"x", -50}, {"z", -50}, {"yaw_deg", 0}, {"horizon_deg", 0}};  // outside
+  expect_error(post_json(*c, "/v1/runs", blocked), 422);
+  core::Json unknown_goal = thirsty();
+  unknown_goal["goals"] = {"Unicorn"};
+  expect_error(post_json(*c, "/v1/runs", unknown_goal), 422);
+  std::error_code ec;
+  const bool empty =
+      !std::filesystem::exists(dir / "runs", ec) || std::filesystem::is_empty(dir / "runs", ec);
+  EXPECT_TRUE(empty) << "a folder was left under " << (dir / "runs");
 }
 
 TEST(RunsApiFiles, HouseFilesComeOnlyFromTheDataFolder) {

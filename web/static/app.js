@@ -610,7 +610,7 @@ const kb = {
       $('#kb-conflict').hidden = true;
       this.status(`Saved · revision ${r.data.revision}`, 'ok');
       this.load();
-    } else if (r.status === 409) {
+    } else if (r.status === 412) {
       this.showConflict(patch, r.data.error.current_revision);
     } else {
       this.status(errorOf(r), 'bad');
@@ -665,7 +665,7 @@ const kb = {
       $('#kb-edit-empty').hidden = false;
       $('#kb-edit-title').textContent = 'Entry';
       this.load();
-    } else if (r.status === 409) {
+    } else if (r.status === 412) {
       this.showConflict({}, r.data.error.current_revision);
     } else {
       this.status(errorOf(r), 'bad');

@@ -59,6 +59,70 @@ bool declares_too_large_body(const httplib::Request& req, size_t limit) {
   return errno == ERANGE || n > limit;
 }
 
+// Before routing: gives a body-less request an empty body, relabels form bodies as JSON and
+// refuses a declared body over `body_limit` from its headers.
+void add_pre_routing_handler(httplib::Server& h, size_t body_limit) {
+  // RFC 9112: a request with neither Content-Length nor Transfer-Encoding has no body.
+  // cpp-httplib 0.11 instead reads a POST/PATCH/DELETE body until the connection closes, so
+  // `curl -X POST .../reset` stalled for the read timeout and then got a 400. The request
+  // object handed here is the library's own mutable one (declared const only in the
+  // handler's signature); saying "no body" before the body is read fixes that.
+  // A declared size over the limit is refused here, from the headers: cpp-httplib would
+  // first read and discard the whole declared body, holding this handler thread for up to
+  // the 30 s read timeout per request (a few such clients stall every handler). The body is
+  // left unread, so the connection must not be reused: "Connection: close".
+  // `curl -d` (the docs' examples) labels a JSON body application/x-www-form-urlencoded;
+  // Debian's compiled cpp-httplib refuses such bodies over 8 KiB with a 413 (its own form
+  // limit). The routes read JSON whatever the label says, so the label is corrected first.
+  h.set_pre_routing_handler([body_limit](const httplib::Request& req, httplib::Response& res) {
+    httplib::Headers& headers = const_cast<httplib::Request&>(req).headers;
+    if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding"))
+      headers.emplace("Content-Length", "0");
+    if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) {
+      headers.erase("Content-Type");
+      headers.emplace("Content-Type", "application/json");
+    }
+    if (!declares_too_large_body(req, body_limit))
+      return httplib::Server::HandlerResponse::Unhandled;
+    headers.erase("Connection");
+    headers.emplace("Connection", "close");
+    write_answer(ApiError{413, api_error_type(413), transport_message(413, body_limit),
+                          core::Json::object()},
+                 res);
+    return httplib::Server::HandlerResponse::Handled;
+  });
+}
+
+// Rewrites cpp-httplib's own errors and uncaught exceptions into the API's JSON shape.
+void add_error_handlers(httplib::Server& h, size_t limit) {
+  // cpp-httplib calls this for every status >= 400, also for answers a route wrote: only
+  // its own (body-less or plain-text) errors are rewritten into the JSON shape.
+  h.set_error_handler(httplib::Server::HandlerWithResponse(
+      [limit](const httplib::Request&, httplib::Response& res) {
+        if (res.get_header_value("Content-Type") == "application/json")
+          return httplib::Server::HandlerResponse::Unhandled;
+        write_answer(ApiError{res.status, api_error_type(res.status),
+                              transport_message(res.status, limit), core::Json::object()},
+                     res);
+        return httplib::Server::HandlerResponse::Handled;
+      }));
+  h.set_exception_handler(
+      [](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+        std::string what = "unknown exception";
+        try {
+          if (ep) std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {
+        }
+        std::fprintf(stderr, "cogddn serve: %s %s: %s\n", req.method.c_str(), req.path.c_str(),
+                     what.c_str());
+        write_answer(internal_error("internal error while answering " + req.method + " " +
+                                    req.path + ": " + what),
+                     res);
+      });
+}
+
 }  // namespace
 
 core::Result<std::unique_ptr<Server>> Server::create(ServerSpec spec) {
@@ -127,6 +191,15 @@ void Server::configure() {
   http_ = std::make_unique<httplib::Server>();
   httplib::Server& h = *http_;
   const ServerSpec& sp = ctx_->spec;
+  configure_transport();
+  add_pre_routing_handler(h, sp.payload_limit_bytes);
+  add_route_handlers();
+  add_error_handlers(h, sp.payload_limit_bytes);
+}
+
+void Server::configure_transport() {
+  httplib::Server& h = *http_;
+  const ServerSpec& sp = ctx_->spec;
   // Without TCP_NODELAY a keep-alive client waits ~40 ms for each response (Nagle + delayed ACK).
   h.set_tcp_nodelay(true);
   h.set_socket_options([this](socket_t sock) {
@@ -141,42 +214,14 @@ void Server::configure() {
   h.set_keep_alive_timeout(sp.keep_alive_timeout_s);
   h.set_read_timeout(30, 0);
   h.set_write_timeout(30, 0);
+}
 
-  // RFC 9112: a request with neither Content-Length nor Transfer-Encoding has no body.
-  // cpp-httplib 0.11 instead reads a POST/PATCH/DELETE body until the connection closes, so
-  // `curl -X POST .../reset` stalled for the read timeout and then got a 400. The request
-  // object handed here is the library's own mutable one (declared const only in the
-  // handler's signature); saying "no body" before the body is read fixes that.
-  // A declared size over the limit is refused here, from the headers: cpp-httplib would
-  // first read and discard the whole declared body, holding this handler thread for up to
-  // the 30 s read timeout per request (a few such clients stall every handler). The body is
-  // left unread, so the connection must not be reused: "Connection: close".
-  const size_t body_limit = sp.payload_limit_bytes;
-  // `curl -d` (the docs' examples) labels a JSON body application/x-www-form-urlencoded;
-  // Debian's compiled cpp-httplib refuses such bodies over 8 KiB with a 413 (its own form
-  // limit). The routes read JSON whatever the label says, so the label is corrected first.
-  h.set_pre_routing_handler([body_limit](const httplib::Request& req, httplib::Response& res) {
-    httplib::Headers& headers = const_cast<httplib::Request&>(req).headers;
-    if (!req.has_header("Content-Length") && !req.has_header("Transfer-Encoding"))
-      headers.emplace("Content-Length", "0");
-    if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) {
-      headers.erase("Content-Type");
-      headers.emplace("Content-Type", "application/json");
-    }
-    if (!declares_too_large_body(req, body_limit))
-      return httplib::Server::HandlerResponse::Unhandled;
-    headers.erase("Connection");
-    headers.emplace("Connection", "close");
-    write_answer(ApiError{413, api_error_type(413), transport_message(413, body_limit),
-                          core::Json::object()},
-                 res);
-    return httplib::Server::HandlerResponse::Handled;
-  });
-
+void Server::add_route_handlers() {
+  httplib::Server& h = *http_;
   // The token is checked once the request has been read whole: answering 401 from a
   // pre-routing handler leaves an unread body on a keep-alive connection, and the client's
   // next request on it would then be parsed from the middle of that body.
-  const std::string token = sp.token;
+  const std::string token = ctx_->spec.token;
   auto route = [this, token](const httplib::Request& req, httplib::Response& res) {
     // The studio's own files hold no data; everything under /v1 needs the token.
     if (!token.empty() && req.path.rfind("/v1", 0) == 0) {
@@ -199,34 +244,6 @@ void Server::configure() {
   h.Patch(".*", route);
   h.Delete(".*", route);
   h.Options(".*", route);
-
-  // cpp-httplib calls this for every status >= 400, also for answers a route wrote: only
-  // its own (body-less or plain-text) errors are rewritten into the JSON shape.
-  const size_t limit = sp.payload_limit_bytes;
-  h.set_error_handler(httplib::Server::HandlerWithResponse(
-      [limit](const httplib::Request&, httplib::Response& res) {
-        if (res.get_header_value("Content-Type") == "application/json")
-          return httplib::Server::HandlerResponse::Unhandled;
-        write_answer(ApiError{res.status, api_error_type(res.status),
-                              transport_message(res.status, limit), core::Json::object()},
-                     res);
-        return httplib::Server::HandlerResponse::Handled;
-      }));
-  h.set_exception_handler(
-      [](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
-        std::string what = "unknown exception";
-        try {
-          if (ep) std::rethrow_exception(ep);
-        } catch (const std::exception& e) {
-          what = e.what();
-        } catch (...) {
-        }
-        std::fprintf(stderr, "cogddn serve: %s %s: %s\n", req.method.c_str(), req.path.c_str(),
-                     what.c_str());
-        write_answer(internal_error("internal error while answering " + req.method + " " +
-                                    req.path + ": " + what),
-                     res);
-      });
 }
 
 std::string Server::url() const {

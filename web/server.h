@@ -43,7 +43,12 @@ class Server {
 
  private:
   Server() = default;
+  // Sets up http_: transport settings, the pre-routing handler, the routes, the error handlers.
   void configure();
+  // TCP_NODELAY, the handler thread pool, the payload limit, keep-alive and timeouts.
+  void configure_transport();
+  // One handler for every method and path: the bearer-token check, then router_.
+  void add_route_handlers();
 
   std::unique_ptr<ServerContext> ctx_;
   std::unique_ptr<httplib::Server> http_;

@@ -111,6 +111,27 @@ bool box_in_frustum(const Aabb& box, const std::array<Plane, 6>& planes) {
   return true;
 }
 
+// One texture of the scene, mipmapped and repeating; white when its pixels are missing.
+GLuint upload_texture(const GlTable& gl, const Texture& t) {
+  GLuint tex = 0;
+  gl.GenTextures(1, &tex);
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  if (t.width > 0 && t.height > 0 && t.rgba.size() >= size_t(t.width) * size_t(t.height) * 4) {
+    // Mesh uv counts rows from the top and so does GL's t from the first row uploaded.
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  t.rgba.data());
+  } else {
+    const uint8_t white[4] = {255, 255, 255, 255};
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  }
+  gl.GenerateMipmap(GL_TEXTURE_2D);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return tex;
+}
+
 }  // namespace
 
 // [upload] ------------------------------------------------------------------------------
@@ -155,6 +176,22 @@ core::Result<std::unique_ptr<Renderer>> Renderer::create(const House& house,
 
 core::Status Renderer::upload() {
   const GlTable& gl = gl_;
+  if (auto programs = upload_programs(); !programs) return programs.error();
+  upload_geometry();
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  for (const Texture& t : scene_.textures) objects_.textures.push_back(upload_texture(gl, t));
+  if (auto framebuffer = upload_framebuffer(); !framebuffer) return framebuffer.error();
+  counts_.resize(scene_.batches.size());
+  offsets_.resize(scene_.batches.size());
+  if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
+    return core::Error{"upload", "GL error " + std::to_string(e)};
+  return core::Ok{};
+}
+
+core::Status Renderer::upload_programs() {
+  const GlTable& gl = gl_;
   const std::string dir = core::assets_dir() + "/shaders/";
   auto vert = read_text(dir + "scene.vert");
   if (!vert) return vert.error();
@@ -170,7 +207,11 @@ core::Status Renderer::upload() {
   objects_.textured_view_projection = gl.GetUniformLocation(*textured, "u_view_projection");
   gl.UseProgram(*textured);
   gl.Uniform1i(gl.GetUniformLocation(*textured, "u_texture"), 0);
+  return core::Ok{};
+}
 
+void Renderer::upload_geometry() {
+  const GlTable& gl = gl_;
   gl.GenVertexArrays(1, &objects_.vertex_array);
   gl.BindVertexArray(objects_.vertex_array);
   gl.GenBuffers(1, &objects_.vertex_buffer);
@@ -195,30 +236,10 @@ core::Status Renderer::upload() {
   gl.VertexAttribIPointer(3, 1, GL_UNSIGNED_INT, stride,
                           reinterpret_cast<const void*>(offsetof(SceneVertex, id)));
   gl.BindVertexArray(0);
+}
 
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-  for (const Texture& t : scene_.textures) {
-    GLuint tex = 0;
-    gl.GenTextures(1, &tex);
-    gl.BindTexture(GL_TEXTURE_2D, tex);
-    if (t.width > 0 && t.height > 0 && t.rgba.size() >= size_t(t.width) * size_t(t.height) * 4) {
-      // Mesh uv counts rows from the top and so does GL's t from the first row uploaded.
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                    t.rgba.data());
-    } else {
-      const uint8_t white[4] = {255, 255, 255, 255};
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
-    }
-    gl.GenerateMipmap(GL_TEXTURE_2D);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    objects_.textures.push_back(tex);
-  }
-
+core::Status Renderer::upload_framebuffer() {
+  const GlTable& gl = gl_;
   auto attachment = [&](GLuint& tex, GLint internal, GLenum format, GLenum type) {
     gl.GenTextures(1, &tex);
     gl.BindTexture(GL_TEXTURE_2D, tex);
@@ -249,10 +270,6 @@ core::Status Renderer::upload() {
                          s << std::hex << status;
                          return s.str();
                        }() + ")"};
-  counts_.resize(scene_.batches.size());
-  offsets_.resize(scene_.batches.size());
-  if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
-    return core::Error{"upload", "GL error " + std::to_string(e)};
   return core::Ok{};
 }
 

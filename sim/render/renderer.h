@@ -78,7 +78,16 @@ class Renderer {
 
  private:
   Renderer() = default;
+  // Uploads the scene once, after the GL table is loaded: programs, geometry, textures and
+  // the offscreen framebuffer. Errors: shaders missing or not compiling, an incomplete
+  // framebuffer, a GL error.
   core::Status upload();
+  // Both scene programs (plain and textured) and their uniform locations.
+  core::Status upload_programs();
+  // The vertex array with its vertex and index buffers and attribute layout.
+  void upload_geometry();
+  // The color, id and depth attachments at the camera's size, in one framebuffer.
+  core::Status upload_framebuffer();
   // The GL half of render(), under gl_mutex(): draws the batches counts_ and offsets_ hold
   // and reads back ids, window depth and rgba_. The rest of render() runs unlocked.
   core::Result<core::Frame> draw(const core::Pose& pose);

@@ -176,15 +176,15 @@ StepResult Session::step_once(const StepChoice& choice) {
     n = int(records_.size()) - 1;
   }
   StepResult r = stepper_.step(choice);
+  if (r.kind == StepResult::Kind::Over) return r;
   {
     std::lock_guard<std::mutex> lock(mu_);
     progress_ = stepper_.progress();
+    records_[size_t(n)] = std::move(r.record);
     if (r.kind == StepResult::Kind::NoAction) {
-      records_[size_t(n)] = std::move(r.record);
-      state_ = RunState::Finished;
+      state_ = RunState::Finished;  // the record says why; no observation follows it
       return r;
     }
-    records_[size_t(n)] = std::move(r.record);
     records_.push_back(record_of(stepper_.current()));
   }
   r.record = {};

@@ -195,6 +195,15 @@ async function main() {
       fs.copyFileSync(runsShot, path.join(docs, 'browser_studio.png'));
     }
 
+    // After scrubbing back, the next decision is shown: following turns back on.
+    await page.click('#tl-strip .cell:nth-child(2)');
+    await page.waitForFunction(() => document.querySelector('#tl-label').textContent === 'step 1 / 5');
+    check(!(await page.isChecked('#tl-follow')), 'scrubbing back stops following');
+    await page.click('#btn-step');
+    await page.waitForFunction(() => document.querySelector('#tl-label').textContent === 'step 6 / 6', null,
+      { timeout: 60000 });
+    check(await page.isChecked('#tl-follow'), 'a decision after scrubbing back is shown and followed');
+
     // Edit the knowledge-base entry in the table's editor.
     await page.click('.tab[data-tab="kb"]');
     await page.waitForSelector(`#kb-table tbody tr[data-id="${entryId}"]`);

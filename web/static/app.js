@@ -282,6 +282,8 @@ function schedulePoll() {
 
 async function command(path, body, label) {
   if (!run.id) return;
+  // A step or a run asked for now is what the user wants to see, even after scrubbing back.
+  setFollow(true);
   run.pending++;
   renderRunHeader();
   const r = await api('POST', runUrl(path), body);

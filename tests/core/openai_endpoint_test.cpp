@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <chrono>
 #include <filesystem>
 
@@ -276,7 +278,45 @@ TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(r));
   EXPECT_EQ(std::get<ChatFailure>(r).kind, ChatFailure::Kind::Connection);
-  EXPECT_EQ(std::get<ChatFailure>(r).attempts, 2);
+  EXPECT_EQ(std::get<ChatFailure>(r).attempts, 1);  // a refusal is not retried
+}
+
+// A dead server costs one attempt, not every role's retry budget at every step: the circuit
+// opens, calls fail at once without a request, and after the pause one request probes it.
+TEST(Endpoint, ARefusedConnectionOpensTheCircuitUntilItsPauseHasPassed) {
+  int port;
+  {
+    TestModelServer gone;
+    port = gone.port();
+  }
+  EndpointSpec spec;
+  spec.base_url = "http://127.0.0.1:" + std::to_string(port) + "/v1";
+  spec.connection.max_retries = 3;
+  spec.connection.connect_timeout_s = 1;
+  spec.connection.circuit_open_s = 0.3;
+  auto e = endpoint(spec);
+  EXPECT_FALSE(e->circuit().open);
+  const ChatResult first = e->complete(kRequest);
+  ASSERT_TRUE(std::holds_alternative<ChatFailure>(first));
+  EXPECT_EQ(std::get<ChatFailure>(first).attempts, 1);
+  EXPECT_NE(std::get<ChatFailure>(first).message.find("not asking again"), std::string::npos)
+      << std::get<ChatFailure>(first).message;
+  ASSERT_TRUE(e->circuit().open);
+  EXPECT_EQ(e->circuit().refusals, 1);
+  for (int i = 0; i < 5; ++i) {
+    const ChatResult skipped = e->complete(kRequest);
+    ASSERT_TRUE(std::holds_alternative<ChatFailure>(skipped));
+    EXPECT_EQ(std::get<ChatFailure>(skipped).attempts, 0);
+    EXPECT_EQ(std::get<ChatFailure>(skipped).kind, ChatFailure::Kind::Connection);
+    EXPECT_NE(std::get<ChatFailure>(skipped).message.find("not asked"), std::string::npos);
+  }
+  EXPECT_EQ(e->circuit().refusals, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  EXPECT_FALSE(e->circuit().open);
+  const ChatResult probe = e->complete(kRequest);
+  EXPECT_EQ(std::get<ChatFailure>(probe).attempts, 1);
+  EXPECT_EQ(e->circuit().refusals, 2);  // open again, for twice as long
+  EXPECT_GT(e->circuit().retry_in_s, 0.35);
 }
 
 TEST(Endpoint, SendsTheKeyOnlyAsABearerTokenAndRedactsItFromWhatComesBack) {

@@ -183,6 +183,28 @@ ChatResult Endpoint::attempt_once(const std::string& body, double& retry_after_h
   return f;
 }
 
+void Endpoint::open_circuit(ChatFailure& f) {
+  ++refusals_;
+  const double base_s = spec_.connection.circuit_open_s;
+  const double open_s = std::min(base_s * std::pow(2.0, refusals_ - 1), base_s * 10);
+  open_until_ = SteadyClock::now() + std::chrono::microseconds(int64_t(open_s * 1e6));
+  char text[96];
+  std::snprintf(text, sizeof text, "; not asking again for %.0f s", open_s);
+  f.message += text;
+  // Said once per opening: every role's step record carries the short "not asked" reason.
+  if (refusals_ == 1) std::fprintf(stderr, "cogddn: model endpoint %s\n", f.message.c_str());
+}
+
+Endpoint::Circuit Endpoint::circuit() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  Circuit c;
+  c.refusals = refusals_;
+  const auto now = SteadyClock::now();
+  c.open = refusals_ > 0 && now < open_until_;
+  if (c.open) c.retry_in_s = std::chrono::duration<double>(open_until_ - now).count();
+  return c;
+}
+
 ChatResult Endpoint::complete(const Json& request) {
   const std::string body = request.dump();
   const auto t0 = SteadyClock::now();
@@ -198,22 +220,35 @@ ChatResult Endpoint::complete(const Json& request) {
       }
     }
   const ConnectionSettings& c = spec_.connection;
+  if (refusals_ > 0 && SteadyClock::now() < open_until_) {
+    ChatFailure f;
+    f.kind = ChatFailure::Kind::Connection;
+    char text[160];
+    std::snprintf(text, sizeof text, "not asked: it could not be reached, asking again in %.0f s",
+                  std::chrono::duration<double>(open_until_ - SteadyClock::now()).count());
+    f.message = redact("POST " + url_ + ": " + text);
+    f.latency_ms = ms_since(t0);
+    return f;
+  }
   for (int attempt = 1;; ++attempt) {
     double retry_after = -1;
     ChatResult result = attempt_once(body, retry_after);
     if (auto* r = std::get_if<ChatReply>(&result)) {
       r->attempts = attempt;
       r->latency_ms = ms_since(t0);
+      refusals_ = 0;
       return result;
     }
     ChatFailure& f = std::get<ChatFailure>(result);
+    if (f.kind != ChatFailure::Kind::Connection) refusals_ = 0;
     const bool retryable =
-        f.kind == ChatFailure::Kind::Timeout || f.kind == ChatFailure::Kind::Connection ||
+        f.kind == ChatFailure::Kind::Timeout ||
         (f.kind == ChatFailure::Kind::Http && is_retryable_status(f.server.status));
     if (!retryable || attempt > c.max_retries) {
       f.attempts = attempt;
       f.latency_ms = ms_since(t0);
       f.message = redact("POST " + url_ + ": " + f.message + ", " + attempts_text(attempt));
+      if (f.kind == ChatFailure::Kind::Connection) open_circuit(f);
       return result;
     }
     // Exponential backoff; a server's Retry-After replaces it (both capped).

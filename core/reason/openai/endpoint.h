@@ -1,12 +1,14 @@
 // One OpenAI-compatible chat-completions server (vLLM, llama.cpp's server, Ollama, a hosted
 // API) as the reasoner talks to it: POST {base_url}/chat/completions with explicit connect,
 // read and write timeouts (cpp-httplib's default read timeout is 5 s), retries with
-// exponential backoff on 429, 500, 502, 503, 504, timeouts and refused connections,
-// honouring Retry-After, and the response cache in front. The API key is read once from the
-// environment variable the settings name; it goes into the Authorization header and nowhere
-// else, and every text that leaves this class (replies, errors) has it redacted.
+// exponential backoff on 429, 500, 502, 503, 504 and timeouts, honouring Retry-After, and
+// the response cache in front. A refused connection is not retried: it opens a circuit, so
+// a dead server costs one attempt, not the retry budget of every role at every step. The API key is
+// read once from the environment variable the settings name; it goes into the Authorization header
+// and nowhere else, and every text that leaves this class (replies, errors) has it redacted.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -43,6 +45,7 @@ struct ChatReply {
 
 // Why a completion failed, after the retry budget when the failure was retryable.
 struct ChatFailure {
+  // Connection: the server refused (or the circuit is open after it did: attempts == 0).
   enum class Kind { Http, Timeout, Connection, BadReply };
   Kind kind = Kind::Http;
   ServerError server;   // the server's error (Kind::Http), message redacted
@@ -75,16 +78,29 @@ class Endpoint {
   // `text` with every occurrence of the key replaced by "[redacted]".
   std::string redact(std::string text) const;
 
+  // The circuit after refused connections: closed (calls go out), or open until a time.
+  struct Circuit {
+    bool open = false;
+    double retry_in_s = 0;  // until the next attempt is let through (when open)
+    int refusals = 0;       // consecutive refused connections
+  };
+  Circuit circuit() const;
+
  private:
   explicit Endpoint(EndpointSpec spec);
   ChatResult attempt_once(const std::string& body, double& retry_after_ms_hint);
   ChatResult parse_success(const std::string& body) const;
+  // After a refused connection: stop asking for a while (see ConnectionSettings), say so.
+  void open_circuit(ChatFailure& f);
 
   EndpointSpec spec_;
   std::string api_key_;
   std::string url_, origin_, path_;
-  std::mutex mu_;
+  mutable std::mutex mu_;
   std::unique_ptr<httplib::Client> client_;
+  // guarded by mu_: the circuit (see Circuit)
+  int refusals_ = 0;
+  std::chrono::steady_clock::time_point open_until_{};
 };
 
 }  // namespace cogddn::core

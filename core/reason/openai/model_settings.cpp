@@ -94,6 +94,7 @@ void for_each_connection_field(Visit&& visit) {
   visit("max_retries", &ConnectionSettings::max_retries, IntIn{0, 20});
   visit("backoff_initial_ms", &ConnectionSettings::backoff_initial_ms, NumberIn{0, 600000});
   visit("backoff_max_ms", &ConnectionSettings::backoff_max_ms, NumberIn{0, 3600000});
+  visit("circuit_open_s", &ConnectionSettings::circuit_open_s, NumberIn{0, 3600});
 }
 
 // The backend's own fields besides "roles": visit(name, set_by, member, reader).

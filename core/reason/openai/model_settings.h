@@ -74,6 +74,9 @@ struct ConnectionSettings {
   int max_retries = 4;  // further attempts after a 429, 500, 502, 503, 504 or a timeout
   double backoff_initial_ms = 1000;  // doubled per retry, unless the server sends Retry-After
   double backoff_max_ms = 30000;     // no single wait is longer, Retry-After included
+  // After a refused connection the endpoint is not asked again for this long (the circuit
+  // is open), then once; each further refusal doubles it, up to ten times as long.
+  double circuit_open_s = 30;
 };
 
 struct ModelBackendSettings {

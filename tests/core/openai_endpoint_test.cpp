@@ -263,7 +263,8 @@ TEST(Endpoint, AServerThatNeverAnswersTimesOutWithinTheConfiguredTime) {
   EXPECT_EQ(server.request_count(), 2u);
 }
 
-TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
+// An endpoint on a port nothing listens on any more (a server that was there and stopped).
+EndpointSpec closed_port_spec() {
   int port;
   {
     TestModelServer gone;
@@ -271,9 +272,14 @@ TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
   }
   EndpointSpec spec;
   spec.base_url = "http://127.0.0.1:" + std::to_string(port) + "/v1";
+  spec.connection.connect_timeout_s = 1;
+  return spec;
+}
+
+TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
+  EndpointSpec spec = closed_port_spec();
   spec.connection.max_retries = 1;
   spec.connection.backoff_initial_ms = 5;
-  spec.connection.connect_timeout_s = 1;
   auto e = endpoint(spec);
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(r));
@@ -284,15 +290,8 @@ TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
 // A dead server costs one attempt, not every role's retry budget at every step: the circuit
 // opens, calls fail at once without a request, and after the pause one request probes it.
 TEST(Endpoint, ARefusedConnectionOpensTheCircuitUntilItsPauseHasPassed) {
-  int port;
-  {
-    TestModelServer gone;
-    port = gone.port();
-  }
-  EndpointSpec spec;
-  spec.base_url = "http://127.0.0.1:" + std::to_string(port) + "/v1";
+  EndpointSpec spec = closed_port_spec();
   spec.connection.max_retries = 3;
-  spec.connection.connect_timeout_s = 1;
   spec.connection.circuit_open_s = 0.3;
   auto e = endpoint(spec);
   EXPECT_FALSE(e->circuit().open);

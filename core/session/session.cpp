@@ -50,12 +50,11 @@ Session::Session(SessionParts parts)
     : env_(std::move(parts.env)),
       agent_(std::move(parts.agent)),
       oracle_(std::move(parts.oracle)),
-      spec_(std::move(parts.spec)),
       sink_(std::move(parts.experience_sink)),
-      stepper_(checked(env_), checked(agent_), spec_, parts.seed) {
+      stepper_(checked(env_), checked(agent_), parts.spec, parts.seed) {
   if (oracle_)
     shortest_m_ = oracle_
-                      ->geodesic_to_goal(spec_.start.position, spec_.goal_categories,
+                      ->geodesic_to_goal(spec().start.position, spec().goal_categories,
                                          env_->agent_spec().success_distance_m)
                       .value_or(-1);
   start_episode();
@@ -72,10 +71,7 @@ Session::~Session() {
   queue_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
   // Whatever the agent learnt in an unfinished episode is still worth keeping.
-  if (sink_) {
-    auto entries = agent_->take_experiences();
-    if (!entries.empty()) sink_(std::move(entries));
-  }
+  hand_over_experiences();
   std::lock_guard<std::mutex> lock(queue_mu_);
   for (auto& [cmd, promise] : queue_) {
     CommandResult r;
@@ -193,6 +189,12 @@ StepResult Session::step_once(const StepChoice& choice) {
   return r;
 }
 
+void Session::hand_over_experiences() {
+  if (!sink_) return;
+  auto entries = agent_->take_experiences();
+  if (!entries.empty()) sink_(std::move(entries));
+}
+
 void Session::finish_if_over() {
   bool ended = false;
   {
@@ -203,10 +205,7 @@ void Session::finish_if_over() {
     }
   }
   if (ended) {
-    if (sink_) {
-      auto entries = agent_->take_experiences();
-      if (!entries.empty()) sink_(std::move(entries));
-    }
+    hand_over_experiences();
     notify({SessionEvent::Kind::EpisodeEnded, 0});
   }
 }
@@ -225,10 +224,7 @@ CommandResult Session::apply(const Command& c) {
   const int before = record_count() - 1;
   switch (c.kind) {
     case CommandKind::Reset:
-      if (sink_) {
-        auto entries = agent_->take_experiences();
-        if (!entries.empty()) sink_(std::move(entries));
-      }
+      hand_over_experiences();
       start_episode();
       break;
     case CommandKind::StepAction:
@@ -292,7 +288,7 @@ SessionStatus Session::status_locked() const {
   s.last_error = last_error_;
   if (oracle_) {
     const EpisodeEnd end =
-        measure_end(*oracle_, spec_, records_.back().frame.get(), s.pose.position, progress_,
+        measure_end(*oracle_, spec(), records_.back().frame.get(), s.pose.position, progress_,
                     shortest_m_, env_->agent_spec().success_distance_m);
     s.score = score_episode(end);
     s.nearest_goal_m = s.score.nearest_goal_m;

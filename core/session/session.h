@@ -87,7 +87,7 @@ class Session {
   std::optional<StepRecord> record(int n) const;
   std::vector<StepRecord> records(int from, int to) const;  // [from, to), clamped
   std::shared_ptr<const Frame> frame(int n) const;
-  const EpisodeSpec& spec() const { return spec_; }
+  const EpisodeSpec& spec() const { return stepper_.spec(); }
   // The trajectory so far (poses of observations 0..steps).
   std::vector<Pose> trajectory() const;
 
@@ -97,15 +97,16 @@ class Session {
   void start_episode();  // reset env and agent, record observation 0
   StepResult step_once(const StepChoice& choice);
   void finish_if_over();
+  // Gives the knowledge-base entries the agent wrote so far to the sink (episode end, reset).
+  void hand_over_experiences();
   SessionStatus status_locked() const;
   void notify(SessionEvent e);
 
   std::unique_ptr<Environment> env_;
   std::unique_ptr<Agent> agent_;
   std::shared_ptr<const Oracle> oracle_;
-  const EpisodeSpec spec_;
   std::function<void(std::vector<KbEntry>)> sink_;
-  EpisodeStepper stepper_;  // worker thread only
+  EpisodeStepper stepper_;  // worker thread only, but for its constant spec()
 
   mutable std::mutex mu_;  // guards everything below
   std::vector<StepRecord> records_;

@@ -13,6 +13,7 @@
 #include "sim/render/glfw/glfw_context.h"
 #include "studio/manual_keys.h"
 #include "studio/panels/panels.h"
+#include "studio/widget_map.h"
 
 namespace cogddn::studio {
 
@@ -127,6 +128,7 @@ core::Status run_app(ViewModel& vm, const AppOptions& options) {
   {
     TextureCache textures(*gl);
     ScreenshotScript script(options);
+    std::string shown_title;
     vm.start_run();
     while (!glfwWindowShouldClose(window)) {
       // Idle frames wait for input; frames with work in flight come at about 60 Hz.
@@ -146,12 +148,22 @@ core::Status run_app(ViewModel& vm, const AppOptions& options) {
       vm.tick(now);
       int width = 0, height = 0;
       glfwGetFramebufferSize(window, &width, &height);
+      begin_widget_map(!options.widget_map_path.empty());
       draw_studio(vm, textures, float(width), float(height), now);
+      if (const std::string title = vm.window_title(); title != shown_title) {
+        glfwSetWindowTitle(window, title.c_str());
+        shown_title = title;
+      }
       ImGui::Render();
       gl->Viewport(0, 0, width, height);
       const GLfloat background[] = {0.09f, 0.10f, 0.12f, 1.f};
       gl->ClearBufferfv(GL_COLOR, 0, background);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (!options.widget_map_path.empty())
+        if (auto written = write_widget_map(options.widget_map_path); !written) {
+          outcome = written.error();
+          break;
+        }
 
       if (screenshot) {
         auto done = script.after_frame(vm);

@@ -17,6 +17,8 @@ struct AppOptions {
   std::string screenshot_path;
   int screenshot_steps = 0;
   double screenshot_timeout_s = 600;  // give up when the run has not got there by then
+  // Non-empty: keep the named controls' rectangles in this JSON file (studio/widget_map.h).
+  std::string widget_map_path;
 };
 
 // Opens the window and runs the studio until it is closed (or the screenshot is written).

@@ -25,6 +25,7 @@ struct StudioFlags {
   std::string size = "1440x900";
   std::string screenshot;
   int steps = 0;
+  std::string widget_map;
 };
 
 core::Result<std::pair<int, int>> parse_size(const std::string& text) {
@@ -73,6 +74,7 @@ int run(const StudioFlags& f, const cli::AgentFlags& agent_flags) {
   app.height = size->second;
   app.screenshot_path = f.screenshot;
   app.screenshot_steps = f.steps;
+  app.widget_map_path = f.widget_map;
   if (auto status = studio::run_app(vm, app); !status)
     throw cli::CommandError{status.error().message()};
   return 0;
@@ -103,6 +105,8 @@ int main(int argc, char** argv) {
                  "Take --steps decisions, write the window to this PNG, exit");
   app.add_option("--steps", f.steps, "Decisions before the screenshot")
       ->check(CLI::Range(0, 10000));
+  app.add_option("--widget-map", f.widget_map,
+                 "Keep the screen rectangles of the controls UI tests click in this JSON file");
   auto agent_flags = cli::add_agent_flags(app);
   try {
     app.parse(argc, argv);

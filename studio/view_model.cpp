@@ -137,6 +137,15 @@ void ViewModel::sync_steps(bool full) {
   ++steps_version_;
 }
 
+std::string ViewModel::window_title() const {
+  std::string title = "CogDDN Studio";
+  if (loading()) return title + " - loading";
+  const LoadedRun* r = run();
+  if (!r) return title;
+  return title + " - " + house_ref(r->setup) + " - step " + std::to_string(selected_) + " of " +
+         std::to_string(status_.steps) + " shown";
+}
+
 // [Commands] ---------------------------------------------------------------------------
 
 void ViewModel::submit(core::Command command) {

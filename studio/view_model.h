@@ -95,6 +95,9 @@ class ViewModel {
   // The session's status as of the last tick.
   const core::SessionStatus& status() const { return status_; }
   const ExperienceLog& experiences() const { return host_.experiences(); }
+  // For the window's title bar (and UI tests, which read it through the X server):
+  // "CogDDN Studio - gen:3 - step 2 of 5 shown", "... - loading", or the bare name.
+  std::string window_title() const;
 
   // [Commands] -------------------------------------------------------------------------
   // One agent decision (the reasoner runs on the session's thread).

@@ -34,24 +34,25 @@ if(TARGET cogddn_sim_glfw)
 endif()
 
 # The studio: its view model without a window, and under Xvfb (xvfb-run, a bigger screen
-# than its 640x480 default) the headless screenshot of the real executable.
+# than its 640x480 default) the real executable.
 if(TARGET cogddn_studio_lib)
   cogddn_test_binary(studio_tests ${CMAKE_CURRENT_SOURCE_DIR}/studio/*_test.cpp)
   target_link_libraries(studio_tests PRIVATE cogddn_studio_lib)
-  add_executable(studio_screenshot_check ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.cpp)
-  target_link_libraries(studio_screenshot_check PRIVATE cogddn_studio_lib cogddn_warnings GTest::gtest_main)
-  target_include_directories(studio_screenshot_check PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(studio_screenshot_check PRIVATE ${COGDDN_TEST_DEFINES}
+  # The real window: its headless screenshot, and a person's mouse and keys through xdotool.
+  add_executable(studio_window_checks ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.cpp
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/studio/mouse_check.cpp)
+  target_link_libraries(studio_window_checks PRIVATE cogddn_studio_lib cogddn_warnings GTest::gtest_main)
+  target_include_directories(studio_window_checks PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(studio_window_checks PRIVATE ${COGDDN_TEST_DEFINES}
                              COGDDN_STUDIO_EXE="$<TARGET_FILE:cogddn-studio>")
-  add_dependencies(studio_screenshot_check cogddn-studio)
+  add_dependencies(studio_window_checks cogddn-studio)
   find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
-    add_test(NAME studio.headless_screenshot
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:studio_screenshot_check>)
-  else()
-    add_test(NAME studio.headless_screenshot COMMAND studio_screenshot_check)
-  endif()
-  set_tests_properties(studio.headless_screenshot PROPERTIES TIMEOUT 900)
+  set(window_test_display ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+  add_test(NAME studio.headless_screenshot
+           COMMAND ${window_test_display} $<TARGET_FILE:studio_window_checks> --gtest_filter=StudioScreenshot.*)
+  add_test(NAME studio.mouse
+           COMMAND ${window_test_display} $<TARGET_FILE:studio_window_checks> --gtest_filter=StudioMouse.*)
+  set_tests_properties(studio.headless_screenshot studio.mouse PROPERTIES TIMEOUT 900)
 endif()
 
 # The HTTP API through a real client against a server started in the test, and the browser

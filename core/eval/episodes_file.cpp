@@ -5,6 +5,8 @@
 #include <fstream>
 #include <set>
 
+#include "core/common/file_write.h"
+
 namespace cogddn::core {
 
 Json rejected_draws_to_json(const std::map<std::string, RejectedDraws>& rejected) {
@@ -63,16 +65,7 @@ Status write_episode_set(const EpisodeSet& set, const std::string& path) {
   std::error_code ec;
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) return Error{path, "cannot write the episodes file"};
-    out << episode_set_to_json(set).dump(1) << "\n";
-    if (!out) return Error{path, "cannot write the episodes file"};
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Error{path, "cannot write the episodes file: " + ec.message()};
-  return Ok{};
+  return write_file_atomic(path, episode_set_to_json(set).dump(1) + "\n");
 }
 
 Result<EpisodeSet> read_episode_set(const std::string& path) {

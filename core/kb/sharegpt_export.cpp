@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/file_write.h"
 #include "core/common/json_view.h"
 
 namespace cogddn::core {
@@ -91,14 +92,8 @@ KbStatus write_dataset_info(const std::string& path, const std::string& name,
     info = std::move(existing).value();
   }
   info[name] = dataset_info_entry(file_name);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << info.dump(2) << "\n";
-    if (!out) return io_error(tmp, "cannot write");
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) return io_error(path, ec.message());
+  if (auto written = write_file_atomic(path, info.dump(2) + "\n"); !written)
+    return io_error(path, written.error().what);
   return Ok{};
 }
 

@@ -68,6 +68,15 @@ Json exchange_to_json(const Exchange& e) {
             {"fallback", e.fallback}};
   if (!e.error.empty()) j["error"] = e.error;
   if (e.cached) j["cached"] = true;
+  if (!e.attempts.empty()) {
+    Json attempts = Json::array();
+    for (const ModelAttempt& a : e.attempts) {
+      Json one = {{"status", a.status}, {"latency_ms", a.latency_ms}};
+      if (!a.error.empty()) one["error"] = a.error;
+      attempts.push_back(std::move(one));
+    }
+    j["attempts"] = std::move(attempts);
+  }
   return j;
 }
 
@@ -83,6 +92,13 @@ Exchange exchange_from_json(const JsonView& j) {
   e.fallback = j["fallback"].boolean();
   if (auto err = j.get("error")) e.error = err->str();
   if (auto c = j.get("cached")) e.cached = c->boolean();
+  if (auto attempts = j.get("attempts"))
+    for (size_t i = 0; i < attempts->size(); ++i) {
+      const JsonView a = attempts->at(i);
+      ModelAttempt one{int(a["status"].integer()), "", a["latency_ms"].number()};
+      if (auto err = a.get("error")) one.error = err->str();
+      e.attempts.push_back(std::move(one));
+    }
   return e;
 }
 

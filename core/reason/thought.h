@@ -12,6 +12,13 @@
 
 namespace cogddn::core {
 
+// One HTTP request behind an exchange: a retried or stalled call makes several.
+struct ModelAttempt {
+  int status = 0;         // the HTTP status; 0 when no reply came (refused, timed out)
+  std::string error;      // why it did not answer; "" for the request that did
+  double latency_ms = 0;  // this request alone, without the backoff before it
+};
+
 // One request/reply with a model (or, for builtin, the computed text standing in for it).
 struct Exchange {
   std::string role;    // "match", "explore", "exploit", "reflect"
@@ -23,6 +30,7 @@ struct Exchange {
   bool fallback = false;  // the model failed and the builtin reasoner answered instead
   bool cached = false;    // the reply came from the response cache: nothing was paid for it
   std::string error;      // what went wrong, when fallback or failure
+  std::vector<ModelAttempt> attempts;  // the HTTP requests, in order (none: cache or builtin)
 };
 
 // The D, R, S of one decision.

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/common/clock.h"
+#include "core/common/file_write.h"
 #include "core/common/image.h"
 #include "core/common/utf8.h"
 
@@ -31,16 +32,7 @@ RunWriter::~RunWriter() {
 
 namespace {
 Status write_json_file(const std::string& path, const Json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << json_text(j, 2) << "\n";
-    if (!out) return Error{tmp, "write failed"};
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);  // atomic: a reader never sees half a file
-  if (ec) return Error{path, "cannot replace file: " + ec.message()};
-  return Ok{};
+  return write_file_atomic(path, json_text(j, 2) + "\n");
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "studio/instance_pick.h"
 #include "studio/panels/panels.h"
 #include "studio/panels/style.h"
+#include "studio/widget_map.h"
 
 namespace cogddn::studio {
 
@@ -38,15 +39,20 @@ void draw_box(ImDrawList* draw, ImVec2 origin, float scale, const core::PixelBox
                 {origin.x + b.x1 * scale, origin.y + b.y1 * scale}, colour, 0, 0, thickness);
 }
 
-void draw_label(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
+// Above the box, or just inside it where there is no room above inside the image: a label
+// never covers the step line over the image.
+void draw_label(ImDrawList* draw, ImVec2 at, float image_top, ImU32 colour, const char* text) {
   const ImVec2 size = ImGui::CalcTextSize(text);
-  const ImVec2 top{at.x, at.y - size.y - 2};
+  const float above = at.y - size.y - 2;
+  const ImVec2 top{at.x, above < image_top ? at.y : above};
   draw->AddRectFilled(top, {top.x + size.x + 4, top.y + size.y + 2}, IM_COL32(0, 0, 0, 190));
   draw->AddText({top.x + 2, top.y + 1}, colour, text);
 }
 
-void draw_overlays(ViewModel& vm, const core::StepRecord& r, ImVec2 origin, float scale) {
+void draw_overlays(ViewModel& vm, const core::StepRecord& r, ImVec2 origin, ImVec2 size,
+                   float scale) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->PushClipRect(origin, {origin.x + size.x, origin.y + size.y}, true);
   if (vm.ego.boxes) {
     for (size_t i = 0; i < r.detections.size(); ++i) {
       const core::Detection& d = r.detections[i];
@@ -57,13 +63,15 @@ void draw_overlays(ViewModel& vm, const core::StepRecord& r, ImVec2 origin, floa
         char text[96];
         std::snprintf(text, sizeof text, "%s%s %.1f m", matched ? "* " : "", d.category.c_str(),
                       d.distance_m);
-        draw_label(draw, {origin.x + d.box.x0 * scale, origin.y + d.box.y0 * scale}, colour, text);
+        draw_label(draw, {origin.x + d.box.x0 * scale, origin.y + d.box.y0 * scale}, origin.y,
+                   colour, text);
       }
     }
   }
   if (r.selected_box) draw_box(draw, origin, scale, *r.selected_box, kColourDoneBox, 3.f);
   if (vm.picked_box() && vm.selected_step() == vm.latest_step())
     draw_box(draw, origin, scale, *vm.picked_box(), kColourPicked, 2.5f);
+  draw->PopClipRect();
 }
 
 }  // namespace
@@ -106,6 +114,7 @@ void draw_egocentric_panel(ViewModel& vm, TextureCache& textures) {
   const ImVec2 origin{cursor.x + std::max(0.f, (avail.x - size.x) * 0.5f), cursor.y};
   ImGui::SetCursorScreenPos(origin);
   ImGui::Image(shown.texture, size);
+  name_item("ego.image");
 
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   const int px = int((mouse.x - origin.x) / scale), py = int((mouse.y - origin.y) / scale);
@@ -114,7 +123,7 @@ void draw_egocentric_panel(ViewModel& vm, TextureCache& textures) {
     if (!what.empty()) ImGui::SetTooltip("%s", what.c_str());
   }
   if (ImGui::IsItemClicked()) vm.pick_box_at(px, py);
-  draw_overlays(vm, *r, origin, scale);
+  draw_overlays(vm, *r, origin, size, scale);
 }
 
 }  // namespace cogddn::studio

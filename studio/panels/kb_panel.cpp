@@ -9,6 +9,7 @@
 #include "core/common/clock.h"
 #include "studio/panels/panels.h"
 #include "studio/panels/style.h"
+#include "studio/widget_map.h"
 
 namespace cogddn::studio {
 
@@ -179,9 +180,11 @@ void entry_editor(KbEditor& editor) {
   ImGui::InputTextMultiline("reasoning", &d.reasoning, {-90, line * 3.2f});
   ImGui::InputTextWithHint("decision", "MoveAhead, RotateLeft", &d.decision);
   ImGui::InputTextWithHint("tags", "kitchen, narrow", &d.tags);
+  name_item("kb.tags");
   ImGui::PopItemWidth();
   ImGui::BeginDisabled(!editor.dirty());
   if (ImGui::Button("Save")) editor.save();
+  name_item("kb.save");
   ImGui::SameLine();
   if (ImGui::Button("Discard changes")) editor.discard();
   ImGui::EndDisabled();
@@ -245,6 +248,7 @@ void draw_kb_panel(ViewModel& vm) {
   ImGui::Separator();
   if (ImGui::BeginChild("##editor", {0, 0}, false)) editor_view(*vm.kb_editor());
   ImGui::EndChild();
+  name_item("kb.editor");
 }
 
 }  // namespace cogddn::studio

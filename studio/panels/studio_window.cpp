@@ -1,6 +1,7 @@
 // The tiling: every panel as a fixed ImGui window at its layout rectangle, and invisible
 // buttons in the gaps between them that drag the splitters.
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "studio/panels/panels.h"
 
@@ -21,6 +22,10 @@ void draw_splitters(ViewModel& vm, const Layout& layout, float width, float heig
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                    ImGuiWindowFlags_NoMove);
+  // The splitters' window spans the screen but owns only the gaps: it must stay behind the
+  // panels. ImGui puts windows created with NoBringToFrontOnFocus at the back in creation
+  // order, which left this first-created one in front, taking every click and hover.
+  ImGui::BringWindowToDisplayBack(ImGui::GetCurrentWindow());
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (int k = 0; k < kSplitterCount; ++k) {
     const Rect& r = layout.splitters[size_t(k)];

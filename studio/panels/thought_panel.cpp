@@ -75,13 +75,22 @@ void exchanges(const core::StepRecord& r) {
   }
   for (size_t i = 0; i < r.thought.exchanges.size(); ++i) {
     const core::Exchange& x = r.thought.exchanges[i];
-    char title[160];
-    std::snprintf(title, sizeof title, "%s  |  %s  |  %.1f ms  |  %d+%d tokens%s###exchange%zu",
+    char title[192];
+    const std::string tries =
+        x.attempts.size() > 1 ? "  |  " + std::to_string(x.attempts.size()) + " attempts" : "";
+    std::snprintf(title, sizeof title, "%s  |  %s  |  %.1f ms  |  %d+%d tokens%s%s###exchange%zu",
                   x.role.c_str(), x.model.c_str(), x.latency_ms, x.prompt_tokens,
-                  x.completion_tokens, x.fallback ? "  |  FALLBACK" : "", i);
+                  x.completion_tokens, tries.c_str(), x.fallback ? "  |  FALLBACK" : "", i);
     if (!ImGui::CollapsingHeader(title)) continue;
     ImGui::PushID(int(i));
     if (!x.error.empty()) ImGui::TextColored(kTextError, "%s", x.error.c_str());
+    for (size_t k = 0; k < x.attempts.size(); ++k) {
+      const core::ModelAttempt& a = x.attempts[k];
+      const std::string status = a.status ? "HTTP " + std::to_string(a.status) : "no reply";
+      ImGui::TextColored(a.error.empty() ? kTextMuted : kTextWarning,
+                         "attempt %zu: %s, %.1f ms%s%s", k + 1, status.c_str(), a.latency_ms,
+                         a.error.empty() ? "" : ": ", a.error.c_str());
+    }
     ImGui::TextColored(kTextLabel, "prompt");
     read_only_text("##prompt", x.prompt, 8);
     ImGui::TextColored(kTextLabel, "reply");

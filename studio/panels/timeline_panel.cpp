@@ -9,6 +9,7 @@
 
 #include "studio/panels/panels.h"
 #include "studio/panels/style.h"
+#include "studio/widget_map.h"
 
 namespace cogddn::studio {
 
@@ -21,6 +22,7 @@ void process_strip(ViewModel& vm) {
   const float height = 14;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##strip", {std::max(width, 1.f), height});
+  name_item("timeline.strip");
   const int n = int(steps.size());
   if (n == 0) return;
   const float cell = width / float(n);
@@ -98,6 +100,7 @@ void draw_timeline_panel(ViewModel& vm, double now_ms) {
   ImGui::SameLine();
   ImGui::BeginDisabled(!vm.can_act());
   if (ImGui::Button("Step one decision")) vm.step_agent();
+  name_item("timeline.step");
   ImGui::SameLine();
   if (vm.playing()) {
     if (ImGui::Button("Pause")) vm.pause();
@@ -122,6 +125,7 @@ void draw_timeline_panel(ViewModel& vm, double now_ms) {
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderInt("##scrub", &step, 0, std::max(0, vm.latest_step()), "step %d"))
     vm.scrub(step);
+  name_item("timeline.scrub");
   process_strip(vm);
   ImGui::EndDisabled();
   status_line(vm, now_ms);

@@ -119,7 +119,7 @@ TEST(Endpoint, ReadsTheReplyOfEachServerShape) {
     EXPECT_EQ(c.finish_reason, "stop");
     EXPECT_EQ(c.prompt_tokens, 812);
     EXPECT_EQ(c.completion_tokens, 64);
-    EXPECT_EQ(c.attempts, 1);
+    EXPECT_EQ(c.attempts.size(), 1u);
     ASSERT_EQ(server.request_count(), 1u);
     EXPECT_EQ(server.requests()[0].path, "/v1/chat/completions");
     EXPECT_EQ(server.requests()[0].json, kRequest);
@@ -133,7 +133,7 @@ TEST(Endpoint, RetriesARateLimitAfterTheServersRetryAfter) {
   auto e = endpoint(spec_for(server));
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatReply>(r)) << std::get<ChatFailure>(r).message;
-  EXPECT_EQ(std::get<ChatReply>(r).attempts, 2);
+  EXPECT_EQ(std::get<ChatReply>(r).attempts.size(), 2u);
   const auto at = server.arrivals();
   ASSERT_EQ(at.size(), 2u);
   // The backoff alone would wait 5 ms; the server asked for 300 ms.
@@ -152,7 +152,17 @@ TEST(Endpoint, RetriesOverloadAndLoadingErrorsWithGrowingBackoff) {
   auto e = endpoint(spec);
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatReply>(r)) << std::get<ChatFailure>(r).message;
-  EXPECT_EQ(std::get<ChatReply>(r).attempts, 4);
+  // Every request is on record: the three the server turned away and the one it answered.
+  const std::vector<ModelAttempt>& attempts = std::get<ChatReply>(r).attempts;
+  ASSERT_EQ(attempts.size(), 4u);
+  const int statuses[] = {503, 500, 502, 200};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(attempts[i].status, statuses[i]) << i;
+    EXPECT_EQ(attempts[i].error.empty(), i == 3) << i << ": " << attempts[i].error;
+    EXPECT_GE(attempts[i].latency_ms, 0) << i;
+  }
+  EXPECT_NE(attempts[0].error.find("Loading model"), std::string::npos) << attempts[0].error;
+  EXPECT_NE(attempts[1].error.find("CUDA out of memory"), std::string::npos) << attempts[1].error;
   const auto at = server.arrivals();
   ASSERT_EQ(at.size(), 4u);
   auto gap = [&](int i) {
@@ -179,7 +189,7 @@ TEST(Endpoint, AnOverloadedServersRetryAfterIsHonouredButCapped) {
   auto e = endpoint(spec);
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatReply>(r)) << std::get<ChatFailure>(r).message;
-  EXPECT_EQ(std::get<ChatReply>(r).attempts, 3);
+  EXPECT_EQ(std::get<ChatReply>(r).attempts.size(), 3u);
   const auto at = server.arrivals();
   ASSERT_EQ(at.size(), 3u);
   const double first_ms = std::chrono::duration<double, std::milli>(at[1] - at[0]).count();
@@ -225,7 +235,7 @@ TEST(Endpoint, GivesUpAfterTheRetryBudgetWithTheServersMessage) {
   const ChatFailure& f = std::get<ChatFailure>(r);
   EXPECT_EQ(f.kind, ChatFailure::Kind::Http);
   EXPECT_EQ(f.server.status, 503);
-  EXPECT_EQ(f.attempts, 4);
+  EXPECT_EQ(f.attempts.size(), 4u);
   EXPECT_NE(f.message.find("Loading model"), std::string::npos) << f.message;
   EXPECT_NE(f.message.find("after 4 attempts"), std::string::npos) << f.message;
   EXPECT_EQ(server.request_count(), 4u);
@@ -237,7 +247,7 @@ TEST(Endpoint, DoesNotRetryARequestTheServerRejects) {
   auto e = endpoint(spec_for(server));
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(r));
-  EXPECT_EQ(std::get<ChatFailure>(r).attempts, 1);
+  EXPECT_EQ(std::get<ChatFailure>(r).attempts.size(), 1u);
   EXPECT_NE(std::get<ChatFailure>(r).message.find("does not exist"), std::string::npos);
   EXPECT_EQ(server.request_count(), 1u);
 }
@@ -256,8 +266,13 @@ TEST(Endpoint, AServerThatNeverAnswersTimesOutWithinTheConfiguredTime) {
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(r));
   const ChatFailure& f = std::get<ChatFailure>(r);
   EXPECT_EQ(f.kind, ChatFailure::Kind::Timeout) << f.message;
-  EXPECT_EQ(f.attempts, 2);
+  ASSERT_EQ(f.attempts.size(), 2u);
   EXPECT_NE(f.message.find("read timeout"), std::string::npos) << f.message;
+  for (const ModelAttempt& a : f.attempts) {  // a stall shows each attempt, not only the last
+    EXPECT_EQ(a.status, 0);
+    EXPECT_NE(a.error.find("read timeout"), std::string::npos) << a.error;
+    EXPECT_GE(a.latency_ms, 250);
+  }
   // Two attempts of 0.3 s and one short backoff; cpp-httplib's own default would be 5 s each.
   EXPECT_LT(took_s, 4.0);
   EXPECT_EQ(server.request_count(), 2u);
@@ -284,7 +299,7 @@ TEST(Endpoint, AClosedPortIsAConnectionFailureNotAHang) {
   const ChatResult r = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(r));
   EXPECT_EQ(std::get<ChatFailure>(r).kind, ChatFailure::Kind::Connection);
-  EXPECT_EQ(std::get<ChatFailure>(r).attempts, 1);  // a refusal is not retried
+  EXPECT_EQ(std::get<ChatFailure>(r).attempts.size(), 1u);  // a refusal is not retried
 }
 
 // A dead server costs one attempt, not every role's retry budget at every step: the circuit
@@ -297,7 +312,7 @@ TEST(Endpoint, ARefusedConnectionOpensTheCircuitUntilItsPauseHasPassed) {
   EXPECT_FALSE(e->circuit().open);
   const ChatResult first = e->complete(kRequest);
   ASSERT_TRUE(std::holds_alternative<ChatFailure>(first));
-  EXPECT_EQ(std::get<ChatFailure>(first).attempts, 1);
+  EXPECT_EQ(std::get<ChatFailure>(first).attempts.size(), 1u);
   EXPECT_NE(std::get<ChatFailure>(first).message.find("not asking again"), std::string::npos)
       << std::get<ChatFailure>(first).message;
   ASSERT_TRUE(e->circuit().open);
@@ -305,7 +320,7 @@ TEST(Endpoint, ARefusedConnectionOpensTheCircuitUntilItsPauseHasPassed) {
   for (int i = 0; i < 5; ++i) {
     const ChatResult skipped = e->complete(kRequest);
     ASSERT_TRUE(std::holds_alternative<ChatFailure>(skipped));
-    EXPECT_EQ(std::get<ChatFailure>(skipped).attempts, 0);
+    EXPECT_EQ(std::get<ChatFailure>(skipped).attempts.size(), 0u);
     EXPECT_EQ(std::get<ChatFailure>(skipped).kind, ChatFailure::Kind::Connection);
     EXPECT_NE(std::get<ChatFailure>(skipped).message.find("not asked"), std::string::npos);
   }
@@ -313,7 +328,7 @@ TEST(Endpoint, ARefusedConnectionOpensTheCircuitUntilItsPauseHasPassed) {
   std::this_thread::sleep_for(std::chrono::milliseconds(350));
   EXPECT_FALSE(e->circuit().open);
   const ChatResult probe = e->complete(kRequest);
-  EXPECT_EQ(std::get<ChatFailure>(probe).attempts, 1);
+  EXPECT_EQ(std::get<ChatFailure>(probe).attempts.size(), 1u);
   EXPECT_EQ(e->circuit().refusals, 2);  // open again, for twice as long
   EXPECT_GT(e->circuit().retry_in_s, 0.35);
 }

@@ -458,6 +458,42 @@ TEST(OpenAiReasoner, GarbageRepliesFallBackToTheBuiltinMarkedInTheTrace) {
   }
 }
 
+// A retry that worked still leaves its trace: the exchange lists both HTTP requests, and the
+// trace line keeps them.
+TEST(OpenAiReasoner, EveryAttemptOfAnExchangeIsInTheStepRecord) {
+  TestModelServer server;
+  server.push(shapes::llamacpp_error(503, "Loading model", "unavailable_error"));
+  server.push(shapes::llamacpp_reply(
+      R"({"description": "A sofa.", "reasoning": "r", "decision": ["RotateLeft"]})"));
+  auto reasoner = openai(test::test_settings(server));
+  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
+  const View view = v.view();
+  ShortTermMemory memory;
+  const std::vector<KbMatch> none;
+  const std::vector<std::string> candidates;
+  const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  ASSERT_FALSE(t.failed) << t.description;
+  ASSERT_EQ(t.exchanges.size(), 1u);
+  const std::vector<ModelAttempt>& attempts = t.exchanges[0].attempts;
+  ASSERT_EQ(attempts.size(), 2u);
+  EXPECT_EQ(attempts[0].status, 503);
+  EXPECT_NE(attempts[0].error.find("Loading model"), std::string::npos) << attempts[0].error;
+  EXPECT_EQ(attempts[1].status, 200);
+  EXPECT_TRUE(attempts[1].error.empty());
+  StepRecord r;
+  r.thought = t;
+  const Json j = step_record_to_json(r);
+  ASSERT_EQ(j["thought"]["exchanges"][0]["attempts"].size(), 2u);
+  EXPECT_EQ(j["thought"]["exchanges"][0]["attempts"][0]["status"], 503);
+  auto back = step_record_from_json(JsonView(j, "record"));
+  ASSERT_TRUE(back) << back.error().message();
+  const std::vector<ModelAttempt>& read = back->thought.exchanges[0].attempts;
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0].error, attempts[0].error);
+  EXPECT_EQ(read[1].status, 200);
+  EXPECT_DOUBLE_EQ(read[0].latency_ms, attempts[0].latency_ms);
+}
+
 TEST(OpenAiReasoner, ATruncatedReplyIsAskedForAgainWithMoreTokens) {
   TestModelServer server;
   server.push(shapes::llamacpp_reply(R"({"description": "The room is large and has a sof)",

@@ -1,10 +1,7 @@
 // Under Xvfb: the real cogddn-studio starts, steps a run, writes its headless screenshot, and
 // every panel in it shows something (pixel statistics per panel region from the studio's
 // own layout: several distinct colours, and not all of it the panel's background).
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -12,43 +9,14 @@
 #include <sstream>
 
 #include "core/common/image.h"
+#include "core/common/json_view.h"
 #include "core/kb/store.h"
 #include "studio/layout.h"
 #include "tests/core/kb_test_support.h"
-
-extern char** environ;
+#include "tests/studio/process_support.h"
 
 namespace cogddn::studio {
 namespace {
-
-struct Spawned {
-  int exit_status = -1;
-  std::string output;
-};
-
-// Runs a program with its output in a file; waits for it.
-Spawned run_program(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, 1, 2);
-  pid_t pid = -1;
-  Spawned out;
-  if (posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ) == 0) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    out.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  posix_spawn_file_actions_destroy(&files);
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  out.output = text.str();
-  return out;
-}
 
 struct RegionStats {
   size_t distinct = 0;        // colours, 5 bits per channel
@@ -90,7 +58,7 @@ TEST(StudioScreenshot, PanelsAreNotBlankAfterSteppingARun) {
   }
   const int width = 1280, height = 800, steps = 6;
   const std::string png = dir.file("studio.png");
-  const Spawned run = run_program(
+  const test::Finished run = test::run_program(
       {COGDDN_STUDIO_EXE, "--headless-screenshot", png, "--steps", std::to_string(steps), "--seed",
        "3", "--demand", "I am thirsty", "--kb", dir.file("kb.sqlite"), "--kb-entry", "4",
        "--primitives", "--size", std::to_string(width) + "x" + std::to_string(height)},
@@ -134,12 +102,46 @@ TEST(StudioScreenshot, PanelsAreNotBlankAfterSteppingARun) {
               100 * e.not_background);
 }
 
+// The step line sits right above the egocentric image; a detection whose box touches the
+// image's top edge keeps its label inside the image instead of writing over that line.
+TEST(StudioScreenshot, DetectionLabelsStayInsideTheEgocentricImage) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run under xvfb-run (CTest does)";
+  test::TempDir dir;
+  // gen:3's first view has a doorway whose box reaches the top of the frame.
+  const std::string png = dir.file("studio.png"), map = dir.file("widgets.json");
+  const test::Finished run =
+      test::run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", png, "--steps", "1", "--seed",
+                         "3", "--primitives", "--size", "1440x900", "--widget-map", map},
+                        dir.file("studio.log"));
+  ASSERT_EQ(run.exit_status, 0) << run.output;
+  auto image = core::read_png(png);
+  ASSERT_TRUE(image) << image.error().message();
+  std::ifstream in(map);
+  const core::Json widgets = core::Json::parse(in);
+  ASSERT_TRUE(widgets.contains("ego.image")) << widgets.dump();
+  const int x0 = widgets["ego.image"][0], y0 = widgets["ego.image"][1];
+  const int w = widgets["ego.image"][2];
+  // Label text and boxes are drawn in the detection colour (studio/panels/style.h).
+  const auto label_pixels = [&](int top, int bottom) {
+    int n = 0;
+    for (int y = std::max(top, 0); y < bottom && y < image->height; ++y)
+      for (int x = x0; x < x0 + w && x < image->width; ++x) {
+        const uint8_t* p = image->at(x, y);
+        n += std::abs(p[0] - 255) < 20 && std::abs(p[1] - 196) < 30 && std::abs(p[2] - 40) < 40;
+      }
+    return n;
+  };
+  EXPECT_GT(label_pixels(y0, y0 + 20), 20) << "a label at the image's top edge";
+  EXPECT_EQ(label_pixels(y0 - 16, y0), 0) << "label pixels on the step line above the image";
+}
+
 TEST(StudioScreenshot, AnEntryThatIsNotThereIsReportedBeforeAnyWindowOpens) {
   test::TempDir dir;
   ASSERT_TRUE(core::KbStore::open(dir.file("kb.sqlite")));
-  const Spawned run = run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", dir.file("x.png"),
-                                   "--kb", dir.file("kb.sqlite"), "--kb-entry", "77"},
-                                  dir.file("studio.log"));
+  const test::Finished run =
+      test::run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", dir.file("x.png"), "--kb",
+                         dir.file("kb.sqlite"), "--kb-entry", "77"},
+                        dir.file("studio.log"));
   EXPECT_NE(run.exit_status, 0);
   EXPECT_NE(run.output.find("--kb-entry"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("77"), std::string::npos) << run.output;

@@ -98,6 +98,42 @@ async function frameHash(page, urlPart) {
   });
 }
 
+// Layout rules a person would notice broken, checked on the live page: no control runs past
+// (or is clipped by) its card, no button's text is cut off, and the main panels of the runs
+// page do not overlap. Returns one line per violation.
+async function layoutProblems(page) {
+  return page.evaluate(() => {
+    const problems = [];
+    const visible = (e) => e.offsetParent !== null && e.getBoundingClientRect().width > 0;
+    const name = (e) => e.id ? '#' + e.id : e.tagName.toLowerCase() + (e.className ? '.' + String(e.className).split(' ').join('.') : '') +
+      (e.textContent.trim() ? ` "${e.textContent.trim().slice(0, 20)}"` : '');
+    const page = document.querySelector('.page.active');
+    for (const c of page.querySelectorAll('input, select, button, textarea')) {
+      if (!visible(c)) continue;
+      const box = c.closest('.card, .view, .controls');
+      if (!box) continue;
+      const a = c.getBoundingClientRect(), b = box.getBoundingClientRect();
+      if (a.left < b.left - 1 || a.right > b.right + 1)
+        problems.push(`${name(c)} [${Math.round(a.left)}..${Math.round(a.right)}] runs past ${name(box)} [${Math.round(b.left)}..${Math.round(b.right)}]`);
+      if (c.tagName === 'BUTTON' && c.scrollWidth > c.clientWidth + 1)
+        problems.push(`${name(c)} cuts its text (${c.scrollWidth} px in ${c.clientWidth})`);
+    }
+    for (const box of page.querySelectorAll('.card, .view, .controls'))
+      if (visible(box) && getComputedStyle(box).overflowX !== 'auto' && box.scrollWidth > box.clientWidth + 1)
+        problems.push(`${name(box)} hides ${box.scrollWidth - box.clientWidth} px of its content`);
+    const panels = ['.view.ego', '.view.map', '.cot', '.controls', '.card.timeline', '#new-run']
+      .map((q) => document.querySelector(q)).filter((e) => e && visible(e));
+    for (let i = 0; i < panels.length; ++i)
+      for (let j = i + 1; j < panels.length; ++j) {
+        const a = panels[i].getBoundingClientRect(), b = panels[j].getBoundingClientRect();
+        const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+        const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+        if (w > 1 && h > 1) problems.push(`${name(panels[i])} and ${name(panels[j])} overlap by ${Math.round(w)}x${Math.round(h)} px`);
+      }
+    return problems;
+  });
+}
+
 async function main() {
   fs.mkdirSync(artifacts, { recursive: true });
   const work = fs.mkdtempSync(path.join(os.tmpdir(), 'cogddn-browser-'));
@@ -141,6 +177,18 @@ async function main() {
     page.on('response', (r) => {
       if (r.status() >= 400) failedResponses.push(`${r.request().method()} ${new URL(r.url()).pathname} ${r.status()}`);
     });
+    // The builtin reasoner makes no HTTP calls: step 2's record is given the attempts a model
+    // call retried after a 503 would have, to check that the chain of thought lists them.
+    await page.route(/\/v1\/runs\/[^/]+\/steps\?from=/, async (route) => {
+      const response = await route.fetch();
+      const body = await response.json();
+      for (const rec of body.steps || [])
+        if (rec.step === 2 && rec.thought && rec.thought.exchanges && rec.thought.exchanges.length)
+          rec.thought.exchanges[0].attempts = [
+            { status: 503, latency_ms: 12, error: 'HTTP 503 (unavailable_error): Loading model' },
+            { status: 200, latency_ms: 840.5 }];
+      await route.fulfill({ response, json: body });
+    });
     await page.goto(base + '/');
     await page.waitForFunction(() => document.querySelector('#server-status').textContent.includes('runs'));
     check(true, 'the studio loaded and reached the server');
@@ -177,6 +225,8 @@ async function main() {
     const cot2 = await page.textContent('#cot-body');
     check(cot2.includes('Step 2') && cot2.includes('Reasoning (R)') && !cot2.includes('Not decided yet'),
       'scrubbing to step 2 shows its chain of thought');
+    check(cot2.includes('2 attempts') && cot2.includes('HTTP 503, 12.0 ms: HTTP 503 (unavailable_error): Loading model') &&
+      cot2.includes('HTTP 200, 840.5 ms'), 'the exchange lists each HTTP attempt with its status, latency and error');
     await page.click('#overlay-toggle button[data-overlay="detections"]');
     await frameHash(page, '/steps/2/detections.png');
     check(true, 'the detections overlay loads');
@@ -194,6 +244,18 @@ async function main() {
       fs.mkdirSync(docs, { recursive: true });
       fs.copyFileSync(runsShot, path.join(docs, 'browser_studio.png'));
     }
+
+    // The layout at a laptop's and a small screen's size, with the agent configuration open.
+    await page.click('#nr-config summary');
+    for (const [width, height] of [[1400, 900], [1024, 700]]) {
+      await page.setViewportSize({ width, height });
+      await page.waitForTimeout(200);
+      await page.screenshot({ path: path.join(artifacts, `studio_runs_${width}x${height}.png`) });
+      const problems = await layoutProblems(page);
+      check(problems.length === 0, `the runs page at ${width}x${height} keeps to its layout` +
+        (problems.length ? ':\n    ' + problems.join('\n    ') : ''));
+    }
+    await page.setViewportSize({ width: 1600, height: 1000 });
 
     // After scrubbing back, the next decision is shown: following turns back on.
     await page.click('#tl-strip .cell:nth-child(2)');
@@ -253,7 +315,7 @@ async function main() {
     // The one refusal the studio provoked on purpose: the stale save.
     const unexpected = failedResponses.filter((f) => f !== `PATCH /v1/kb/entries/${entryId} 412`);
     check(unexpected.length === 0 && failedResponses.length === 1,
-      'the page received no error answers but the stale save\'s 409' + (unexpected.length ? ': ' + unexpected.join('; ') : ''));
+      'the page received no error answers but the stale save\'s 412' + (unexpected.length ? ': ' + unexpected.join('; ') : ''));
   } finally {
     if (context) await context.close();
     if (server.child.exitCode === null) {

@@ -454,7 +454,10 @@ function thoughtView(rec) {
   if (t.exchanges && t.exchanges.length) {
     out.push(el('div', {}, el('div', { class: 'section-title' }, 'Exchanges'),
       t.exchanges.map((x) => el('details', { class: 'exchange' },
-        el('summary', {}, `${x.role} · ${x.model} · ${fmt(x.latency_ms, 1)} ms${x.fallback ? ' · fallback' : ''}${x.error ? ' · ' + x.error : ''}`),
+        el('summary', {}, `${x.role} · ${x.model} · ${fmt(x.latency_ms, 1)} ms${(x.attempts || []).length > 1 ? ` · ${x.attempts.length} attempts` : ''}${x.fallback ? ' · fallback' : ''}${x.error ? ' · ' + x.error : ''}`),
+        (x.attempts || []).length ? el('ol', { class: 'attempts' }, x.attempts.map((a) =>
+          el('li', { class: a.error ? 'attempt failed' : 'attempt' },
+            `${a.status ? 'HTTP ' + a.status : 'no reply'}, ${fmt(a.latency_ms, 1)} ms${a.error ? ': ' + a.error : ''}`))) : null,
         el('div', { class: 'section-title' }, 'prompt'), el('pre', {}, x.prompt),
         el('div', { class: 'section-title' }, 'reply'), el('pre', {}, x.reply)))));
   }

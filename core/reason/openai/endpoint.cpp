@@ -104,7 +104,7 @@ std::string Endpoint::redact(std::string text) const {
 }
 
 ChatResult Endpoint::parse_success(const std::string& body) const {
-  ChatFailure bad{ChatFailure::Kind::BadReply, {}, "", 0, 0};
+  ChatFailure bad{ChatFailure::Kind::BadReply, {}, "", {}, 0};
   const Json j = Json::parse(body, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) {
     bad.message = "the reply is not JSON: " + utf8_excerpt(redact(body), 200);
@@ -214,7 +214,7 @@ ChatResult Endpoint::complete(const Json& request) {
       ChatResult parsed = parse_success(*cached);
       if (auto* r = std::get_if<ChatReply>(&parsed)) {
         r->cached = true;
-        r->attempts = 0;
+        r->attempts.clear();
         r->latency_ms = ms_since(t0);
         return parsed;
       }
@@ -230,22 +230,29 @@ ChatResult Endpoint::complete(const Json& request) {
     f.latency_ms = ms_since(t0);
     return f;
   }
+  std::vector<ModelAttempt> attempts;
   for (int attempt = 1;; ++attempt) {
     double retry_after = -1;
+    const auto sent = SteadyClock::now();
     ChatResult result = attempt_once(body, retry_after);
     if (auto* r = std::get_if<ChatReply>(&result)) {
-      r->attempts = attempt;
+      attempts.push_back({200, "", ms_since(sent)});
+      r->attempts = std::move(attempts);
       r->latency_ms = ms_since(t0);
       refusals_ = 0;
       return result;
     }
     ChatFailure& f = std::get<ChatFailure>(result);
+    const int status = f.kind == ChatFailure::Kind::Http       ? f.server.status
+                       : f.kind == ChatFailure::Kind::BadReply ? 200
+                                                               : 0;
+    attempts.push_back({status, redact(f.message), ms_since(sent)});
     if (f.kind != ChatFailure::Kind::Connection) refusals_ = 0;
     const bool retryable =
         f.kind == ChatFailure::Kind::Timeout ||
         (f.kind == ChatFailure::Kind::Http && is_retryable_status(f.server.status));
     if (!retryable || attempt > c.max_retries) {
-      f.attempts = attempt;
+      f.attempts = std::move(attempts);
       f.latency_ms = ms_since(t0);
       f.message = redact("POST " + url_ + ": " + f.message + ", " + attempts_text(attempt));
       if (f.kind == ChatFailure::Kind::Connection) open_circuit(f);

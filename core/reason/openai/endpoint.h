@@ -13,12 +13,14 @@
 #include <mutex>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "core/common/json_view.h"
 #include "core/common/result.h"
 #include "core/reason/openai/model_settings.h"
 #include "core/reason/openai/response_cache.h"
 #include "core/reason/openai/server_error.h"
+#include "core/reason/thought.h"
 
 namespace httplib {
 class Client;
@@ -38,19 +40,19 @@ struct ChatReply {
   std::string content;        // choices[0].message.content, key redacted
   std::string finish_reason;  // "stop", "length", ...; "" when the server sent none
   int prompt_tokens = 0, completion_tokens = 0;  // from "usage"; 0 when absent
-  double latency_ms = 0;  // from the first attempt to the reply, waits included
-  int attempts = 0;       // HTTP requests made (0 when the cache answered)
+  double latency_ms = 0;               // from the first attempt to the reply, waits included
+  std::vector<ModelAttempt> attempts;  // the HTTP requests made (none when the cache answered)
   bool cached = false;
 };
 
 // Why a completion failed, after the retry budget when the failure was retryable.
 struct ChatFailure {
-  // Connection: the server refused (or the circuit is open after it did: attempts == 0).
+  // Connection: the server refused (or the circuit is open after it did: no attempts).
   enum class Kind { Http, Timeout, Connection, BadReply };
   Kind kind = Kind::Http;
   ServerError server;   // the server's error (Kind::Http), message redacted
   std::string message;  // one line for traces: where, what, how many attempts; key redacted
-  int attempts = 0;
+  std::vector<ModelAttempt> attempts;  // every request made, the last one's error included
   double latency_ms = 0;
   bool rejects_json_schema() const {
     return kind == Kind::Http && core::rejects_json_schema(server);

@@ -27,6 +27,7 @@ ModelAnswer ask_model(Endpoint& endpoint, const ModelSettings& model, const Prom
     if (const auto* f = std::get_if<ChatFailure>(&result)) {
       e.latency_ms = f->latency_ms;
       e.error = f->message;
+      e.attempts = f->attempts;
       if (f->rejects_json_schema() && spec.format == ReplyFormat::JsonSchema &&
           !schema_fallback_tried) {
         // Older llama.cpp servers: ask again with json_object and the schema in the prompt.
@@ -50,6 +51,7 @@ ModelAnswer ask_model(Endpoint& endpoint, const ModelSettings& model, const Prom
     e.prompt_tokens = r.prompt_tokens;
     e.completion_tokens = r.completion_tokens;
     e.cached = r.cached;
+    e.attempts = r.attempts;
     if (r.finish_reason == "length" && !lengthened) {
       e.error = "the reply was cut off at max_tokens " + std::to_string(spec.max_tokens) +
                 " (finish_reason \"length\"); asking again with " +

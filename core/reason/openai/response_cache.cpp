@@ -1,13 +1,12 @@
 #include "core/reason/openai/response_cache.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "core/common/file_write.h"
 #include "core/reason/openai/request_hash.h"
 
 namespace cogddn::core {
@@ -51,28 +50,11 @@ std::optional<std::string> ResponseCache::find(std::string_view endpoint_url,
 
 Status ResponseCache::store(std::string_view endpoint_url, std::string_view request_body,
                             std::string_view response_body) {
-  static std::atomic<unsigned long> counter{0};
   const std::string path = path_of(endpoint_url, request_body);
   std::error_code ec;
   fs::create_directories(fs::path(path).parent_path(), ec);
   if (ec) return Error{path, "cannot create the cache folder: " + ec.message()};
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(response_body.data(), std::streamsize(response_body.size()));
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      return Error{tmp, "write failed"};
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return Error{path, "cannot move the cached reply into place"};
-  }
-  return Ok{};
+  return write_file_atomic(path, response_body);
 }
 
 Result<std::shared_ptr<ResponseCache>> shared_response_cache(const std::string& dir) {

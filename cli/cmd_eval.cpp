@@ -40,6 +40,7 @@ struct EvalOptions {
   bool resume = false;
   int max_steps = 100;
   bool primitives = false;
+  bool solvable_only = false;
   std::string label;
   bool table = false;
   std::string rows = "all";
@@ -100,6 +101,7 @@ sim::EvalConfig config_from(const EvalOptions& o, const AgentFlags& flags) {
   c.resume = o.resume;
   c.max_steps = o.max_steps;
   c.primitives = o.primitives;
+  c.solvable_only = o.solvable_only;
   c.label = o.label;
   if (auto ok = sim::validate_eval_config(c); !ok) throw CommandError{ok.error().message()};
   return c;
@@ -305,6 +307,9 @@ void add_eval_commands(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--primitives", o->primitives,
                  "Draw objects as primitives (skip the furniture meshes)");
+  eval->add_flag("--solvable-only", o->solvable_only,
+                 "Redraw episodes whose goal cannot be reached and seen (DDN counts them as "
+                 "failures, the default)");
   eval->add_option("--label", o->label,
                    "Row name in the tables (default: from the agent switches)");
   eval->add_flag("--table", o->table, "Run the baselines-and-ablations table on the same episodes");

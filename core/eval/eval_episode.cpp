@@ -42,19 +42,22 @@ Result<uint64_t> seed_from_hex(const std::string& text) {
 }
 
 Json eval_episode_to_json(const EvalEpisode& e) {
-  return {{"index", e.index},
-          {"id", e.spec.id},
-          {"cell", e.cell},
-          {"round", e.round},
-          {"house", e.spec.house},
-          {"demand", e.spec.demand},
-          {"category", e.category},
-          {"goal_categories", e.spec.goal_categories},
-          {"start", pose_to_json(e.spec.start)},
-          {"max_steps", e.spec.max_steps},
-          {"seed", seed_to_hex(e.seed)},
-          {"rejected_draws", e.rejected_draws},
-          {"expert_actions", e.expert_actions}};
+  Json j = {{"index", e.index},
+            {"id", e.spec.id},
+            {"cell", e.cell},
+            {"round", e.round},
+            {"house", e.spec.house},
+            {"demand", e.spec.demand},
+            {"category", e.category},
+            {"goal_categories", e.spec.goal_categories},
+            {"start", pose_to_json(e.spec.start)},
+            {"max_steps", e.spec.max_steps},
+            {"seed", seed_to_hex(e.seed)},
+            {"rejected_draws", e.rejected_draws},
+            {"expert_actions", e.expert_actions}};
+  // Only when false: files of solvable-only draws read as they did before the field existed.
+  if (!e.solvable) j["solvable"] = false;
+  return j;
 }
 
 Result<EvalEpisode> eval_episode_from_json(const JsonView& j) {
@@ -84,6 +87,7 @@ Result<EvalEpisode> eval_episode_from_json(const JsonView& j) {
     e.seed = *seed;
     if (auto v = j.get("rejected_draws")) e.rejected_draws = int(v->number_in(0, 1e9));
     if (auto v = j.get("expert_actions")) e.expert_actions = int(v->number_in(0, 1e9));
+    if (auto v = j.get("solvable")) e.solvable = v->boolean();
     return e;
   } catch (const JsonError& err) {
     return err.error();

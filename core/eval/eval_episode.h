@@ -33,7 +33,10 @@ struct EvalEpisode {
   uint64_t seed = 0;       // the agent's episode seed
   int rejected_draws = 0;  // draws rejected (unsolvable, no usable category) before this one
   int expert_actions = 0;  // length of the expert's lattice plan from the start
-  EpisodeSpec spec;        // id, house, demand, goal categories, start, step limit
+  // The expert found a pose that sees a goal, reachable from the start. DDN keeps episodes
+  // that are not (they count as failures); `--solvable-only` redraws them instead.
+  bool solvable = true;
+  EpisodeSpec spec;  // id, house, demand, goal categories, start, step limit
 };
 
 Json eval_episode_to_json(const EvalEpisode& e);

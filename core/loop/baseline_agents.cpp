@@ -6,6 +6,7 @@
 namespace cogddn::core {
 
 void RandomAgent::reset(const std::string&, uint64_t episode_seed) {
+  seed_ = episode_seed;
   rng_ = Rng(episode_seed ^ 0x52414E44ull);
 }
 
@@ -17,11 +18,12 @@ StepRecord RandomAgent::decide(const Observation& obs) {
   const Action a = kAllActions[rng_.below(kAllActions.size())];
   rec.action = a;
   if (a == Action::Done && obs.frame) {
-    const int w = obs.frame->width, h = obs.frame->height;
-    const int x0 = int(rng_.below(uint64_t(w))), y0 = int(rng_.below(uint64_t(h)));
-    const int x1 = x0 + 1 + int(rng_.below(uint64_t(w - x0))),
-              y1 = y0 + 1 + int(rng_.below(uint64_t(h - y0)));
-    rec.selected_box = PixelBox{x0, y0, x1, y1};
+    // Perception runs only here: the random walk itself looks at nothing.
+    rec.detections = perception_.detect(obs, derive_seed(seed_, uint64_t(obs.step)));
+    rec.modality =
+        perception_.spec().mode == PerceptionSpec::Mode::Oracle ? "exact detections" : "detections";
+    if (!rec.detections.empty())
+      rec.selected_box = rec.detections[rng_.below(rec.detections.size())].box;
   }
   rec.thought.decision = {a};
   rec.thought.reasoning = "A uniformly random action.";

@@ -9,12 +9,15 @@
 #include "core/common/rng.h"
 #include "core/env/oracle.h"
 #include "core/loop/agent.h"
+#include "core/perception/perception.h"
 
 namespace cogddn::core {
 
-// Uniform over the action space; Done selects a random box, as DDN's Random row.
+// Uniform over the action space; at Done it selects one of the row's detections (its
+// perception mode's) at random, as DDN's Random row does, and no box when there are none.
 class RandomAgent : public Agent {
  public:
+  explicit RandomAgent(PerceptionSpec perception) : perception_(std::move(perception)) {}
   std::string name() const override { return "random"; }
   void reset(const std::string& demand, uint64_t episode_seed) override;
   StepRecord decide(const Observation& obs) override;
@@ -22,6 +25,8 @@ class RandomAgent : public Agent {
   void observe_manual(const Observation&, Action, const ActResult&) override {}
 
  private:
+  Perception perception_;
+  uint64_t seed_ = 0;
   Rng rng_{0};
 };
 

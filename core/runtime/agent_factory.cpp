@@ -26,7 +26,10 @@ Result<std::shared_ptr<const DemandMatcher>> shared_matcher(const std::string& t
 }
 
 Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const AgentContext& ctx) {
-  if (config.agent == "random") return std::unique_ptr<Agent>(std::make_unique<RandomAgent>());
+  if (config.agent == "random") {
+    if (auto ok = validate(config.perception); !ok) return ok.error();
+    return std::unique_ptr<Agent>(std::make_unique<RandomAgent>(config.perception));
+  }
   if (config.agent == "oracle") {
     if (!ctx.oracle) return Error{"agent", "the oracle agent needs the house's oracle"};
     return std::unique_ptr<Agent>(std::make_unique<OracleAgent>(ctx.oracle, ctx.goal_categories));

@@ -65,7 +65,7 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
     }
     const LatticePlan plan =
         world->oracle->expert_lattice_plan(starts->front(), instruction.categories);
-    if (!plan.reached) {
+    if (!plan.reached && spec.solvable_only) {
       out.rejected.unsolvable++;
       continue;
     }
@@ -76,7 +76,8 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
     e.category = category;
     e.seed = rng.next_u64();
     e.rejected_draws = int(out.rejected.total());
-    e.expert_actions = int(plan.actions.size());
+    e.expert_actions = plan.reached ? int(plan.actions.size()) : 0;
+    e.solvable = plan.reached;
     e.spec.id = episode_id(spec.cell, spec.round, k);
     e.spec.house = house;
     e.spec.demand = instruction.text;

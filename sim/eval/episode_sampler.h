@@ -1,9 +1,10 @@
 // Deterministic episode sampling, following DDN's environment: a house of the scene split,
 // a category present in it, an instruction for that category from the instruction split
-// (the goals are every object of that instruction's categories), and a reachable start pose
-// with yaw in {0, 90, 180, 270} and horizon in {0, 30, -30}. A draw counts only when it can
-// be solved: the expert's lattice planner finds, from the start, a free pose within reach
-// of a goal object that sees it; otherwise it is rejected, counted, and drawn again.
+// (the goals are every object of that instruction's categories), and a start pose on free
+// floor with yaw in {0, 90, 180, 270} and horizon in {0, 30, -30}. As in DDN, an episode the
+// expert cannot solve (no free pose within reach of a goal that sees it, reachable from the
+// start) is kept and marked unsolvable; with `solvable_only` it is rejected, counted, and
+// drawn again. A house without any category the split asks for is always drawn again.
 // Integer draws from core::Rng only, one stream per (cell, round, episode): the same seed
 // gives the same episodes on any machine, for any number of threads.
 #pragma once
@@ -29,6 +30,7 @@ struct CellSampling {
   const core::InstructionSet* instructions = nullptr;  // the instruction split
   int max_steps = 100;
   int max_draws_per_episode = 1000;
+  bool solvable_only = false;
   StartPoseSpec start;
   int threads = 1;
 };

@@ -125,6 +125,7 @@ core::Json eval_config_to_json(const EvalConfig& c) {
           {"asset_db", c.asset_db},
           {"resume", c.resume},
           {"max_steps", c.max_steps},
+          {"solvable_only", c.solvable_only},
           {"primitives", c.primitives},
           {"label", eval_label(c)}};
 }
@@ -184,6 +185,7 @@ core::Result<EvalConfig> eval_config_from_json(const core::JsonView& j) {
     text("asset_db", c.asset_db);
     flag("resume", c.resume);
     integer("max_steps", c.max_steps, 1, 10000);
+    flag("solvable_only", c.solvable_only);
     flag("primitives", c.primitives);
     text("label", c.label);
   } catch (const core::JsonError& e) {

@@ -34,7 +34,10 @@ struct EvalConfig {
   std::string asset_db;
   bool resume = false;  // continue from out_dir/results.jsonl
 
-  int max_steps = 100;      // per episode (DDN's limit)
+  int max_steps = 100;  // per episode (DDN's limit)
+  // Redraw episodes no pose that sees a goal can be reached in. Off by default: DDN keeps
+  // them, as failures, and the summary reports the solvable share per cell.
+  bool solvable_only = false;
   bool primitives = false;  // draw objects as primitives (fast start-up; tests)
   std::string label;        // the row name in tables; "" = from the agent configuration
 };

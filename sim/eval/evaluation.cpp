@@ -13,6 +13,7 @@
 
 #include "core/catalog/category_table.h"
 #include "core/common/clock.h"
+#include "core/common/file_write.h"
 #include "core/common/utf8.h"
 #include "core/kb/store.h"
 #include "core/match/instruction_set.h"
@@ -119,6 +120,7 @@ core::Result<core::EpisodeSet> sample_all(const EvalConfig& c, const Splits& spl
       spec.houses = unseen_scenes ? &splits.unseen_houses : &splits.seen_houses;
       spec.instructions = unseen_ins ? &splits.unseen_instructions : &splits.seen_instructions;
       spec.max_steps = c.max_steps;
+      spec.solvable_only = c.solvable_only;
       spec.threads = threads;
       auto draws = sample_cell(spec, worlds);
       if (!draws) return draws.error();
@@ -137,6 +139,7 @@ core::Result<core::EpisodeSet> sample_all(const EvalConfig& c, const Splits& spl
                   {"episodes_per_cell", n},
                   {"rounds", eval_rounds(c)},
                   {"max_steps", c.max_steps},
+                  {"solvable_only", c.solvable_only},
                   {"cell_seeds", cell_seeds}};
   return set;
 }
@@ -392,7 +395,7 @@ core::Status Evaluation::State::begin_fresh() {
   const core::Json eval = {{"config", eval_config_to_json(config)},
                            {"kb_fingerprint", source_fingerprint},
                            {"started_at", started_at}};
-  if (auto w = write_text_atomically(out_dir + "/eval.json", eval.dump(2) + "\n"); !w)
+  if (auto w = core::write_file_atomic(out_dir + "/eval.json", eval.dump(2) + "\n"); !w)
     return w.error();
   return core::Ok{};
 }

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "core/common/file_write.h"
 #include "core/eval/aggregate.h"
 #include "core/eval/table_format.h"
 #include "sim/eval/plots.h"
@@ -176,7 +177,7 @@ core::Result<std::string> write_report(const std::string& run_dir, const std::st
     }
   }
   const std::string page = report_dir + "/report.md";
-  if (auto s = write_text_atomically(page, md); !s) return s.error();
+  if (auto s = core::write_file_atomic(page, md); !s) return s.error();
   return page;
 }
 

@@ -1,9 +1,12 @@
 #include "sim/eval/summary.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "core/common/file_write.h"
 #include "core/common/utf8.h"
+#include "core/eval/protocol_stats.h"
 
 namespace cogddn::sim {
 
@@ -32,6 +35,61 @@ std::string default_memory(const core::AgentConfig& a) {
   if (a.agent == "random") return "none";
   if (a.agent == "oracle") return "oracle";
   return core::memory_mode_name(a.memory);
+}
+
+std::string percent(double share) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f", 100 * share);
+  return text;
+}
+
+// What the episodes were: solvable and start-satisfied shares, geodesic distances, NSR by
+// distance, and the draws sampling rejected.
+std::string episodes_markdown(const SummaryInputs& in) {
+  const core::Json protocol = core::protocol_summary(in.results);
+  std::string out = "\n## Episodes\n\n";
+  out += in.config.solvable_only
+             ? "Sampled with `--solvable-only`: episodes the expert cannot solve were drawn "
+               "again.\n\n"
+             : "As in DDN, episodes the expert cannot solve (no pose that sees a goal within "
+               "1.5 m is reachable from the start) are kept and count as failures.\n\n";
+  out += "| Cell | Episodes | solvable % | start in view % | median geodesic m | 90th pct m |";
+  for (size_t b = 0; b < core::kDistanceBinStarts.size(); ++b) {
+    char bin[48];
+    if (b + 1 < core::kDistanceBinStarts.size())
+      std::snprintf(bin, sizeof bin, " NSR %g-%g m |", core::kDistanceBinStarts[b],
+                    core::kDistanceBinStarts[b + 1]);
+    else
+      std::snprintf(bin, sizeof bin, " NSR %g+ m |", core::kDistanceBinStarts[b]);
+    out += bin;
+  }
+  out += "\n|---|---:|---:|---:|---:|---:|";
+  for (size_t b = 0; b < core::kDistanceBinStarts.size(); ++b) out += "---:|";
+  out += "\n";
+  for (const auto& [cell, c] : protocol["cells"].items()) {
+    char geodesic[48];
+    std::snprintf(geodesic, sizeof geodesic, "%.2f | %.2f", c["geodesic_m"]["median"].get<double>(),
+                  c["geodesic_m"]["p90"].get<double>());
+    out += "| " + cell + " | " + std::to_string(c["episodes"].get<long>()) + " | " +
+           percent(c["solvable_share"]) + " | " + percent(c["start_satisfied_share"]) + " | " +
+           geodesic + " |";
+    for (const core::Json& bin : c["geodesic_m"]["histogram"])
+      out += bin["episodes"].get<long>() == 0
+                 ? std::string(" - |")
+                 : " " + percent(bin["nsr"]) + " (" + std::to_string(bin["episodes"].get<long>()) +
+                       ") |";
+    out += "\n";
+  }
+  out += "\nNSR by distance: per cent, with the episodes in the bin in brackets.\n";
+  if (!in.rejected.empty()) {
+    out +=
+        "\nDraws sampling rejected:\n\n| Cell | unsolvable | no usable category |\n"
+        "|---|---:|---:|\n";
+    for (const auto& [cell, r] : in.rejected)
+      out += "| " + cell + " | " + std::to_string(r.unsolvable) + " | " +
+             std::to_string(r.no_category) + " |\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -69,6 +127,7 @@ core::Json make_summary(const SummaryInputs& in) {
       {"overall", metrics["overall"]},
       {"rounds", metrics["rounds"]},
       {"by_category", metrics["by_category"]},
+      {"protocol", core::protocol_summary(in.results)},
       {"rejected_draws", core::rejected_draws_to_json(in.rejected)},
       {"kb", in.kb},
       {"timing", in.timing},
@@ -120,16 +179,7 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
            count("never matched") + " | " + count("wrong Done") + " | " + count("timed out") +
            " | " + count("stuck") + " | " + count("agent failed") + " |\n";
   }
-  if (!in.rejected.empty()) {
-    out +=
-        "\n## Episode sampling\n\nOnly solvable draws count (a free pose within 1.5 m of a goal "
-        "object sees it, "
-        "reachable from the start). Draws rejected:\n\n| Cell | unsolvable | no usable category "
-        "|\n|---|---:|---:|\n";
-    for (const auto& [cell, r] : in.rejected)
-      out += "| " + cell + " | " + std::to_string(r.unsolvable) + " | " +
-             std::to_string(r.no_category) + " |\n";
-  }
+  out += episodes_markdown(in);
   if (!in.warnings.empty()) {
     out += "\n## Warnings\n\n";
     for (const std::string& w : in.warnings) out += "- " + w + "\n";
@@ -141,32 +191,18 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
   return out;
 }
 
-core::Status write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return core::Error{path, "cannot write"};
-    out << text;
-    out.flush();
-    if (!out) return core::Error{path, "cannot write"};
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return core::Error{path, "cannot write: " + ec.message()};
-  return core::Ok{};
-}
-
 core::Status write_summary_files(const std::string& dir, const SummaryInputs& in) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const core::EvalMetrics m = core::aggregate(in.results);
-  if (auto s = write_text_atomically(dir + "/summary.json", make_summary(in).dump(2) + "\n"); !s)
+  if (auto s = core::write_file_atomic(dir + "/summary.json", make_summary(in).dump(2) + "\n"); !s)
     return s;
-  if (auto s = write_text_atomically(dir + "/summary.md", summary_markdown(in, m)); !s) return s;
+  if (auto s = core::write_file_atomic(dir + "/summary.md", summary_markdown(in, m)); !s) return s;
   std::vector<std::string> cells;
   for (const auto& [cell, _] : m.cells) cells.push_back(cell);
   if (cells.empty()) cells = eval_cells(in.config);
-  return write_text_atomically(dir + "/summary.csv", core::table_csv({summary_row(in, m)}, cells));
+  return core::write_file_atomic(dir + "/summary.csv",
+                                 core::table_csv({summary_row(in, m)}, cells));
 }
 
 core::Status write_results_jsonl(const std::string& path,
@@ -180,7 +216,7 @@ core::Status write_results_jsonl(const std::string& path,
   std::string text;
   for (const core::EpisodeResult* r : sorted)
     text += core::json_text(core::episode_result_to_json(*r)) + "\n";
-  return write_text_atomically(path, text);
+  return core::write_file_atomic(path, text);
 }
 
 }  // namespace cogddn::sim

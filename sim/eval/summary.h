@@ -40,7 +40,5 @@ core::Status write_summary_files(const std::string& dir, const SummaryInputs& in
 // Writes results.jsonl in episode order, atomically.
 core::Status write_results_jsonl(const std::string& path,
                                  const std::vector<core::EpisodeResult>& results);
-// Writes `text` to `path` through a temporary file and a rename.
-core::Status write_text_atomically(const std::string& path, const std::string& text);
 
 }  // namespace cogddn::sim

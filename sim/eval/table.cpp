@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/common/file_write.h"
 #include "core/eval/episodes_file.h"
 #include "sim/eval/summary.h"
 
@@ -155,13 +156,14 @@ core::Result<TableOutcome> run_table(const EvalConfig& base, const std::vector<T
               {"cells", cells},
               {"episodes_file", episodes},
               {"rows", json_rows}};
-  if (auto s = write_text_atomically(base.out_dir + "/table.json", out.json.dump(2) + "\n"); !s)
+  if (auto s = core::write_file_atomic(base.out_dir + "/table.json", out.json.dump(2) + "\n"); !s)
     return s.error();
   const std::string md = "# Results table\n\nAll rows ran on the same episodes (" + episodes +
                          ").\n\n" + core::table_markdown(out.rows, cells) +
                          "\n## With 95 % intervals\n\n" + core::intervals_markdown(out.rows, cells);
-  if (auto s = write_text_atomically(base.out_dir + "/table.md", md); !s) return s.error();
-  if (auto s = write_text_atomically(base.out_dir + "/table.csv", core::table_csv(out.rows, cells));
+  if (auto s = core::write_file_atomic(base.out_dir + "/table.md", md); !s) return s.error();
+  if (auto s =
+          core::write_file_atomic(base.out_dir + "/table.csv", core::table_csv(out.rows, cells));
       !s)
     return s.error();
   return out;

@@ -226,25 +226,37 @@ TEST(CogDdnAgent, RunsAnEpisodeWithNoOracleAnywhere) {
   EXPECT_EQ(records.front().modality, "depth + detections");
 }
 
-TEST(RandomAgent, IsDeterministicForASeedAndSelectsABoxAtDone) {
+TEST(RandomAgent, IsDeterministicForASeedAndSelectsOneOfItsDetectionsAtDone) {
   SyntheticScene scene;
+  scene.boxes.push_back(table_at(0, 3));
+  scene.boxes.push_back(mug_at(0.4, 2.0));
   FakeEnvironment env(scene);
-  RandomAgent a, b;
+  RandomAgent a{PerceptionSpec{}}, b{PerceptionSpec{}};
   a.reset("", 5);
   b.reset("", 5);
   env.reset({{0, 0}, 0, 0});
-  bool saw_done = false;
-  for (int i = 0; i < 50; ++i) {
+  int dones = 0, selected = 0;
+  for (int i = 0; i < 200; ++i) {
     const Observation obs = env.observe();
     StepRecord ra = a.decide(obs), rb = b.decide(obs);
     ASSERT_EQ(ra.action, rb.action);
-    if (ra.action == Action::Done) {
-      saw_done = true;
-      ASSERT_TRUE(ra.selected_box);
-      EXPECT_FALSE(ra.selected_box->empty());
+    ASSERT_EQ(ra.selected_box.has_value(), rb.selected_box.has_value());
+    if (ra.action != Action::Done) {
+      EXPECT_TRUE(ra.detections.empty()) << "perception runs only for Done";
+      continue;
     }
+    ++dones;
+    EXPECT_EQ(ra.selected_box.has_value(), !ra.detections.empty());
+    if (!ra.selected_box) continue;
+    ++selected;
+    EXPECT_EQ(*ra.selected_box, *rb.selected_box);
+    const bool one_of_them =
+        std::any_of(ra.detections.begin(), ra.detections.end(),
+                    [&](const Detection& d) { return d.box == *ra.selected_box; });
+    EXPECT_TRUE(one_of_them) << "the box is one of the detections";
   }
-  EXPECT_TRUE(saw_done);
+  EXPECT_GT(dones, 0);
+  EXPECT_GT(selected, 0) << "the synthetic scene has objects in view";
 }
 
 }  // namespace

@@ -51,10 +51,10 @@ void expect_same_records(const std::vector<core::Json>& got, const std::vector<c
 
 TEST(Golden, EvaluationReproducesItsResultsByteForByte) {
   const std::string out = scratch("eval") + "/eval";
-  const int rc = test::run_to_end(
-      {COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5", "--episodes", "3",
-       "--reflection-rounds", "2", "--jobs", "1", "--primitives", "--quiet", "--out", out},
-      out + ".log");
+  const int rc = test::run_to_end({COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5",
+                                   "--episodes", "3", "--reflection-rounds", "2", "--jobs", "1",
+                                   "--primitives", "--solvable-only", "--quiet", "--out", out},
+                                  out + ".log");
   ASSERT_EQ(rc, 0) << test::read_file_text(out + ".log");
   const std::string got = test::read_file_text(out + "/results.jsonl");
   const std::string want = test::read_file_text(kGolden + "eval_noisy_seed5_results.jsonl");

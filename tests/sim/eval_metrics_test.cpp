@@ -8,6 +8,7 @@
 
 #include "core/eval/aggregate.h"
 #include "core/eval/episodes_file.h"
+#include "core/eval/protocol_stats.h"
 #include "core/eval/table_format.h"
 
 namespace cogddn::core {
@@ -81,6 +82,45 @@ TEST(EvalMetrics, AggregatesCellsRoundsAndCategories) {
   EXPECT_EQ(m.rounds[1].cells.at("unseen-unseen").episodes, 1);
   EXPECT_EQ(m.by_category.at("Mug").episodes, 3);
   EXPECT_DOUBLE_EQ(m.by_category.at("Mug").nsr.value, 1.0 / 3.0);
+}
+
+TEST(EvalMetrics, ProtocolStatsCountSolvableStartsDistancesAndNsrByDistance) {
+  std::vector<EpisodeResult> rs = fixed_results();
+  // Distances 0.5, 1.5, 3, 5, 9, 12 m; one unreachable; one more at 0.5 m.
+  const double distances[] = {0.5, 1.5, 3, 5, 9, 12, -1, 0.5};
+  for (size_t i = 0; i < rs.size(); ++i) rs[i].shortest_length_m = distances[i];
+  rs[6].episode.solvable = false;    // the unreachable one
+  rs[0].episode.expert_actions = 0;  // starts in view
+  rs[1].episode.expert_actions = 4;
+  for (size_t i = 2; i < rs.size(); ++i) rs[i].episode.expert_actions = 7;
+  rs[7].episode.expert_actions = 0;
+  std::vector<const EpisodeResult*> all;
+  for (const EpisodeResult& r : rs) all.push_back(&r);
+  const ProtocolStats s = protocol_stats(all);
+  EXPECT_EQ(s.episodes, 8);
+  EXPECT_EQ(s.solvable, 7);
+  EXPECT_EQ(s.start_satisfied, 2);
+  EXPECT_EQ(s.unreachable, 1);
+  // Sorted reachable: 0.5 0.5 1.5 3 5 9 12 -> median the 4th (3), 90th pct the 7th (12).
+  EXPECT_DOUBLE_EQ(s.median_geodesic_m, 3);
+  EXPECT_DOUBLE_EQ(s.p90_geodesic_m, 12);
+  const long bin_episodes[] = {2, 1, 1, 1, 2};
+  for (size_t b = 0; b < s.bins.size(); ++b) EXPECT_EQ(s.bins[b].episodes, bin_episodes[b]) << b;
+  // NSR in [0, 1): episodes 0 (success) and 7 (failure).
+  EXPECT_EQ(s.bins[0].successes, 1);
+  EXPECT_EQ(s.bins[4].successes, 1);  // episode 4 at 9 m succeeded, 5 at 12 m did not
+  EXPECT_EQ(s.by_category.at("Mug").episodes, 3);
+
+  const Json j = protocol_summary(rs);
+  EXPECT_DOUBLE_EQ(j["overall"]["solvable_share"].get<double>(), 7.0 / 8.0);
+  EXPECT_DOUBLE_EQ(j["overall"]["start_satisfied_share"].get<double>(), 2.0 / 8.0);
+  EXPECT_EQ(j["overall"]["geodesic_m"]["histogram"].size(), 5u);
+  EXPECT_DOUBLE_EQ(j["overall"]["geodesic_m"]["histogram"][0]["nsr"].get<double>(), 0.5);
+  EXPECT_TRUE(j["overall"]["geodesic_m"]["histogram"][4]["to_m"].is_null());
+  ASSERT_TRUE(j["cells"].contains("unseen-unseen"));
+  EXPECT_EQ(j["cells"]["unseen-unseen"]["episodes"], 3);
+  std::vector<EpisodeResult> reversed(rs.rbegin(), rs.rend());
+  EXPECT_EQ(protocol_summary(reversed).dump(), j.dump()) << "independent of arrival order";
 }
 
 TEST(EvalMetrics, DoNotDependOnTheOrderResultsArriveIn) {

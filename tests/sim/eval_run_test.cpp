@@ -91,11 +91,9 @@ core::Json metrics_of(const fs::path& dir) {
   auto s = core::read_json_file((dir / "summary.json").string());
   EXPECT_TRUE(s.ok()) << dir;
   if (!s.ok()) return {};
-  return {{"cells", (*s)["cells"]},
-          {"overall", (*s)["overall"]},
-          {"rounds", (*s)["rounds"]},
-          {"by_category", (*s)["by_category"]},
-          {"rejected", (*s)["rejected_draws"]}};
+  return {{"cells", (*s)["cells"]},       {"overall", (*s)["overall"]},
+          {"rounds", (*s)["rounds"]},     {"by_category", (*s)["by_category"]},
+          {"protocol", (*s)["protocol"]}, {"rejected", (*s)["rejected_draws"]}};
 }
 
 TEST(EvalRun, TwoWorkersGiveTheResultsOfOneAlsoOverReflectionRounds) {
@@ -127,6 +125,24 @@ TEST(EvalRun, TwoWorkersGiveTheResultsOfOneAlsoOverReflectionRounds) {
   EXPECT_GT(logged_total, 0);  // else the counts above check nothing
   EXPECT_EQ(counted_total, logged_total);
   const core::Json summary = (*a)->summary_json();
+  // What the episodes were, per cell: shares, distances, NSR by distance, categories.
+  for (const char* cell : {"seen-seen", "unseen-unseen"}) {
+    SCOPED_TRACE(cell);
+    const core::Json& p = summary["protocol"]["cells"][cell];
+    EXPECT_EQ(p["episodes"], 6);  // 3 per round
+    const double solvable = p["solvable_share"], in_view = p["start_satisfied_share"];
+    EXPECT_GE(solvable, 0);
+    EXPECT_LE(solvable, 1);
+    EXPECT_LE(in_view, solvable);
+    long binned = p["geodesic_m"]["unreachable"];
+    for (const core::Json& bin : p["geodesic_m"]["histogram"])
+      binned += bin["episodes"].get<long>();
+    EXPECT_EQ(binned, 6);
+    EXPECT_LE(p["geodesic_m"]["median"].get<double>(), p["geodesic_m"]["p90"].get<double>());
+    EXPECT_FALSE(p["by_category"].empty());
+  }
+  EXPECT_EQ(summary["modality"], "depth + detections");
+  EXPECT_NE(read_text(one / "summary.md").find("## Episodes"), std::string::npos);
   ASSERT_EQ(summary["kb"]["rounds"].size(), 2u);
   EXPECT_EQ(summary["kb"]["rounds"][0]["entries"], 0);
   EXPECT_EQ(summary["kb"]["rounds"][1]["entries"], round1_entries);

@@ -63,11 +63,13 @@ TEST(EvalSampling, SameSeedSameEpisodesForAnyThreadCount) {
   }
 }
 
-TEST(EvalSampling, EveryEpisodeFollowsDdnsProtocolAndCanBeSolved) {
+TEST(EvalSampling, EveryEpisodeFollowsDdnsProtocolAndCanBeSolvedWhenAsked) {
   const auto houses = *expand_scene_split("gen:0-5:2");
   const core::InstructionSet ins = seen_demands();
   WorldCache worlds{AssetResolver()};
-  auto draws = sample_cell(small_cell(houses, ins, 10, 2), worlds);
+  CellSampling spec = small_cell(houses, ins, 10, 2);
+  spec.solvable_only = true;
+  auto draws = sample_cell(spec, worlds);
   ASSERT_TRUE(draws.ok()) << draws.error().message();
   long rejected = 0;
   for (const core::EvalEpisode& e : draws->episodes) {
@@ -90,6 +92,7 @@ TEST(EvalSampling, EveryEpisodeFollowsDdnsProtocolAndCanBeSolved) {
     const LatticePlan plan =
         world->oracle->expert_lattice_plan(e.spec.start, e.spec.goal_categories);
     EXPECT_TRUE(plan.reached);
+    EXPECT_TRUE(e.solvable);
     EXPECT_EQ(int(plan.actions.size()), e.expert_actions);
     EXPECT_EQ(e.spec.max_steps, 60);
     rejected += e.rejected_draws;
@@ -97,7 +100,7 @@ TEST(EvalSampling, EveryEpisodeFollowsDdnsProtocolAndCanBeSolved) {
   EXPECT_EQ(rejected, draws->rejected.total());
 }
 
-TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
+TEST(EvalSampling, UnsolvableDrawsAreKeptAsDdnDoesOrRejectedWhenSolvableOnly) {
   // Two houses: in one the fridge stands behind a wall with no door (never solvable from
   // the main room), in the other it is reachable; a third has no fridge at all.
   const fs::path dir = fs::temp_directory_path() / "cogddn_eval_sampling_houses";
@@ -126,7 +129,34 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
   ASSERT_EQ(houses->size(), 3u);
   core::InstructionSet ins({{"My milk must stay cold.", {"Fridge"}}}, "test");
   WorldCache worlds{AssetResolver()};
-  auto draws = sample_cell(small_cell(*houses, ins, 6, 2), worlds);
+  // DDN's protocol: the closed house's episodes stay, marked unsolvable; the house without a
+  // fridge is still drawn again.
+  auto kept = sample_cell(small_cell(*houses, ins, 12, 2), worlds);
+  ASSERT_TRUE(kept.ok()) << kept.error().message();
+  int unsolvable = 0;
+  for (const core::EvalEpisode& e : kept->episodes) {
+    EXPECT_NE(e.spec.house, (dir / "c_empty.json").string());
+    EXPECT_EQ(e.solvable, e.spec.house == (dir / "b_open.json").string()) << e.spec.id;
+    if (!e.solvable) {
+      EXPECT_EQ(e.expert_actions, 0);
+    }
+    unsolvable += !e.solvable;
+  }
+  EXPECT_GT(unsolvable, 0);
+  EXPECT_EQ(kept->rejected.unsolvable, 0);
+  EXPECT_GT(kept->rejected.no_category, 0);
+  // An unsolvable episode's mark survives the episodes file.
+  for (const core::EvalEpisode& e : kept->episodes) {
+    const core::Json j = core::eval_episode_to_json(e);
+    auto back = core::eval_episode_from_json(core::JsonView(j, "episode"));
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->solvable, e.solvable);
+    EXPECT_EQ(j.contains("solvable"), !e.solvable) << "solvable episodes read as before";
+  }
+
+  CellSampling solvable_only = small_cell(*houses, ins, 6, 2);
+  solvable_only.solvable_only = true;
+  auto draws = sample_cell(solvable_only, worlds);
   ASSERT_TRUE(draws.ok()) << draws.error().message();
   for (const core::EvalEpisode& e : draws->episodes)
     EXPECT_EQ(e.spec.house, (dir / "b_open.json").string());
@@ -136,6 +166,7 @@ TEST(EvalSampling, UnsolvableAndUnusableDrawsAreRejectedAndCounted) {
   // A split that can never serve the instructions is an error, not a hang.
   const std::vector<std::string> only_closed = {(dir / "a_closed.json").string()};
   CellSampling hopeless = small_cell(only_closed, ins, 1, 1);
+  hopeless.solvable_only = true;
   hopeless.max_draws_per_episode = 20;
   auto none = sample_cell(hopeless, worlds);
   ASSERT_FALSE(none.ok());

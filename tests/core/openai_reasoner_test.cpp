@@ -87,6 +87,15 @@ CogDdnAgent model_agent(const ModelBackendSettings& s) {
 
 const std::string kDemand = "I would like a cup of coffee";
 
+// One explore decision, the reasoner's first, in an empty synthetic room.
+Thought explore_empty_room(Reasoner& reasoner) {
+  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
+  ShortTermMemory memory;
+  const std::vector<KbMatch> none;
+  const std::vector<std::string> candidates;
+  return reasoner.explore({kDemand, v.view(), memory, false, nullptr, none, candidates});
+}
+
 EpisodeOutcome run_mug_episode(Agent& agent, int max_steps = 40,
                                const StepCallback& on_step = nullptr) {
   SyntheticScene scene;
@@ -342,19 +351,12 @@ TEST(OpenAiReasoner, CodeFencedJsonIsAcceptedAndMalformedJsonIsRepairedOnce) {
   server.push(shapes::ollama_reply("{description: 'Open floor', decision: MoveAhead"));
   server.push(shapes::ollama_reply(valid));
   auto reasoner = openai(test::test_settings(server));
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought fenced =
-      reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought fenced = explore_empty_room(*reasoner);
   ASSERT_FALSE(fenced.failed);
   EXPECT_EQ(fenced.decision, std::vector<Action>{Action::MoveAhead});
   EXPECT_EQ(server.request_count(), 1u) << "a fenced reply needs no repair";
 
-  const Thought repaired =
-      reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought repaired = explore_empty_room(*reasoner);
   ASSERT_FALSE(repaired.failed);
   EXPECT_EQ(repaired.decision, std::vector<Action>{Action::MoveAhead});
   ASSERT_EQ(server.request_count(), 3u);
@@ -381,12 +383,7 @@ TEST(OpenAiReasoner, AnActionOutsideTheActionSpaceIsSentBackForRepair) {
   ModelBackendSettings s = test::test_settings(server);
   s.fallback = ModelFallback::Fail;
   auto reasoner = openai(s);
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought t = explore_empty_room(*reasoner);
   EXPECT_TRUE(t.failed) << "only one repair";
   EXPECT_TRUE(t.decision.empty());
   EXPECT_EQ(server.request_count(), 2u);
@@ -466,12 +463,7 @@ TEST(OpenAiReasoner, EveryAttemptOfAnExchangeIsInTheStepRecord) {
   server.push(shapes::llamacpp_reply(
       R"({"description": "A sofa.", "reasoning": "r", "decision": ["RotateLeft"]})"));
   auto reasoner = openai(test::test_settings(server));
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought t = explore_empty_room(*reasoner);
   ASSERT_FALSE(t.failed) << t.description;
   ASSERT_EQ(t.exchanges.size(), 1u);
   const std::vector<ModelAttempt>& attempts = t.exchanges[0].attempts;
@@ -501,12 +493,7 @@ TEST(OpenAiReasoner, ATruncatedReplyIsAskedForAgainWithMoreTokens) {
   server.push(shapes::llamacpp_reply(
       R"({"description": "A sofa.", "reasoning": "r", "decision": ["RotateLeft"]})"));
   auto reasoner = openai(test::test_settings(server));
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought t = explore_empty_room(*reasoner);
   ASSERT_FALSE(t.failed) << t.description;
   EXPECT_EQ(t.decision, std::vector<Action>{Action::RotateLeft});
   ASSERT_EQ(server.request_count(), 2u);
@@ -525,13 +512,7 @@ TEST(OpenAiReasoner, AServerWithoutJsonSchemaGetsJsonObjectAndIsRemembered) {
     return shapes::llamacpp_reply(test::scripted_answer(req));
   });
   auto reasoner = openai(test::test_settings(server));
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought first =
-      reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought first = explore_empty_room(*reasoner);
   ASSERT_FALSE(first.failed) << first.description;
   ASSERT_EQ(server.request_count(), 2u);
   EXPECT_EQ(server.requests()[0].json["response_format"]["type"], "json_schema");
@@ -542,7 +523,7 @@ TEST(OpenAiReasoner, AServerWithoutJsonSchemaGetsJsonObjectAndIsRemembered) {
   EXPECT_NE(first.exchanges[0].error.find("json_object"), std::string::npos);
   // Remembered: the next request (even from another role's reasoner) goes straight to json_object.
   auto other = openai(test::test_settings(server));
-  const Thought again = other->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought again = explore_empty_room(*other);
   ASSERT_FALSE(again.failed);
   ASSERT_EQ(server.request_count(), 3u);
   EXPECT_EQ(server.requests()[2].json["response_format"]["type"], "json_object");
@@ -555,12 +536,7 @@ TEST(OpenAiReasoner, ARateLimitIsWaitedOutAndThenAnswered) {
   server.push(
       shapes::openai_reply(R"({"description": "d", "reasoning": "r", "decision": ["MoveAhead"]})"));
   auto reasoner = openai(test::test_settings(server));
-  const View1 v = look(SyntheticScene{}, Pose{{0, 0}, 0, 30});
-  const View view = v.view();
-  ShortTermMemory memory;
-  const std::vector<KbMatch> none;
-  const std::vector<std::string> candidates;
-  const Thought t = reasoner->explore({kDemand, view, memory, false, nullptr, none, candidates});
+  const Thought t = explore_empty_room(*reasoner);
   ASSERT_FALSE(t.failed) << t.description;
   ASSERT_EQ(t.exchanges.size(), 1u) << "retries of one request are one exchange";
   EXPECT_GE(t.exchanges[0].latency_ms, 195) << "the wait is part of the call's latency";

@@ -41,6 +41,7 @@ struct EvalOptions {
   int max_steps = 100;
   bool primitives = false;
   bool solvable_only = false;
+  bool hidden_objects = true;
   std::string label;
   bool table = false;
   std::string rows = "all";
@@ -102,6 +103,7 @@ sim::EvalConfig config_from(const EvalOptions& o, const AgentFlags& flags) {
   c.max_steps = o.max_steps;
   c.primitives = o.primitives;
   c.solvable_only = o.solvable_only;
+  c.hidden_objects = o.hidden_objects;
   c.label = o.label;
   if (auto ok = sim::validate_eval_config(c); !ok) throw CommandError{ok.error().message()};
   return c;
@@ -310,6 +312,7 @@ void add_eval_commands(CLI::App& app) {
   eval->add_flag("--solvable-only", o->solvable_only,
                  "Redraw episodes whose goal cannot be reached and seen (DDN counts them as "
                  "failures, the default)");
+  add_hidden_objects_option(eval, o->hidden_objects);
   eval->add_option("--label", o->label,
                    "Row name in the tables (default: from the agent switches)");
   eval->add_flag("--table", o->table, "Run the baselines-and-ablations table on the same episodes");

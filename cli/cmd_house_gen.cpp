@@ -21,6 +21,7 @@ namespace {
 struct GenOptions {
   uint64_t seed = 0;
   int rooms = 0;
+  bool hidden_objects = true;
   std::string output = "-";
 };
 
@@ -62,7 +63,7 @@ std::vector<uint64_t> parse_seed_list(const std::string& text) {
 }
 
 void run_gen(const GenOptions& o) {
-  auto house = sim::generate_house({o.seed, o.rooms});
+  auto house = sim::generate_house({o.seed, o.rooms, o.hidden_objects});
   if (!house) throw CommandError{house.error().message()};
   if (o.output == "-") {
     std::fputs(sim::house_to_text(*house).c_str(), stdout);
@@ -152,6 +153,7 @@ void add_house_gen_commands(CLI::App& house) {
   g->add_option("--rooms", gen->rooms, "Number of rooms, 1 to 8 (0: drawn from the room-spec mix)")
       ->check(CLI::Range(0, 8));
   g->add_option("-o,--output", gen->output, "Output file (- for standard output)");
+  add_hidden_objects_option(g, gen->hidden_objects);
   g->callback([gen] { run_gen(*gen); });
 
   auto stats = std::make_shared<StatsOptions>();

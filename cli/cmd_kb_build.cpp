@@ -17,6 +17,7 @@ struct BuildOptions {
   int episodes = 100;
   uint64_t seed = 0;
   std::string scenes = "0-199";
+  bool hidden_objects = true;
   std::string instructions;
   std::string frames;
   std::string perception = "noisy";
@@ -65,6 +66,7 @@ void build(const BuildOptions& o) {
                        "\""};
   spec.first_scene_seed = a;
   spec.scene_count = b - a + 1;
+  spec.hidden_objects = o.hidden_objects;
   spec.instructions = o.instructions;
   auto mode = core::parse_perception_mode(o.perception);
   if (!mode) throw CommandError{"--perception: " + mode.error().what};
@@ -116,6 +118,7 @@ void add_kb_build_command(CLI::App& kb) {
       ->check(CLI::Range(0, 10000000));
   b->add_option("--seed", o->seed, "Seed of the draws (instructions, houses, start poses)");
   b->add_option("--scenes", o->scenes, "Generator seeds of the (seen) houses, FIRST-LAST");
+  add_hidden_objects_option(b, o->hidden_objects);
   b->add_option("--instructions", o->instructions,
                 "Instructions to draw from (default assets/demands.json:seen)");
   b->add_option("--frames", o->frames,

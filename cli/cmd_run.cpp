@@ -10,6 +10,7 @@
 #include "core/session/run_writer.h"
 #include "sim/env/run_factory.h"
 #include "sim/env/run_recorder.h"
+#include "sim/house/house_ref.h"
 
 namespace cogddn::cli {
 
@@ -27,6 +28,7 @@ struct RunOptions {
   int max_steps = core::kDefaultMaxSteps;
   bool quiet = false;
   bool primitives = false;
+  bool hidden_objects = true;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -118,7 +120,10 @@ core::Pose parse_start(const std::string& text) {
 // What the flags ask to run.
 sim::RunRequest run_request(const RunOptions& o, const AgentFlags& flags) {
   sim::RunRequest req;
-  req.house = !o.house.empty() ? o.house : "gen:" + std::to_string(o.seed < 0 ? 0 : o.seed);
+  req.house = !o.house.empty()
+                  ? o.house
+                  : sim::with_hidden_objects("gen:" + std::to_string(o.seed < 0 ? 0 : o.seed),
+                                             o.hidden_objects);
   req.demand = o.demand;
   req.goals = split_list(o.goals);
   req.max_steps = o.max_steps;
@@ -227,6 +232,7 @@ void add_run_commands(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run one episode and print its chain of thought");
   auto* seed = run->add_option("--seed", o->seed, "Generate the house from this seed (gen:N)")
                    ->check(CLI::NonNegativeNumber);
+  add_hidden_objects_option(run, o->hidden_objects);
   run->add_option("--house", o->house,
                   "House reference: gen:N, a ProcTHOR .json, or houses.jsonl.gz#i")
       ->excludes(seed);

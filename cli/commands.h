@@ -18,6 +18,17 @@ void add_kb_build_command(CLI::App& kb);  // kb build (cmd_kb_build.cpp)
 void add_house_gen_commands(CLI::App& house);     // gen, stats      (cmd_house_gen.cpp)
 void add_house_render_commands(CLI::App& house);  // render          (cmd_house_render.cpp)
 
+// --hidden-objects procthor|none on a command that generates houses: `hidden` is set false
+// for none (":nohidden" houses, generator version 1).
+inline void add_hidden_objects_option(CLI::App* command, bool& hidden) {
+  command
+      ->add_option_function<std::string>(
+          "--hidden-objects", [&hidden](const std::string& v) { hidden = v != "none"; },
+          "Small objects inside fridges and boxes of generated houses: procthor (ProcTHOR's "
+          "share, 3.7 % of small objects; the default) or none (generator version 1's houses)")
+      ->check(CLI::IsMember({"procthor", "none"}));
+}
+
 // Thrown by a command to end with a message and exit status (kept out of library code).
 struct CommandError {
   std::string message;

@@ -27,6 +27,7 @@ cogddn_test_binary(core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 target_link_libraries(core_tests PRIVATE cogddn_core PkgConfig::HTTPLIB SQLite::SQLite3)
 cogddn_test_binary(sim_tests ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 target_link_libraries(sim_tests PRIVATE cogddn_sim)
+target_compile_definitions(sim_tests PRIVATE COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The renderer test also draws through a GLFW window (under Xvfb) to compare with OSMesa.
 if(TARGET cogddn_sim_glfw)
   target_link_libraries(sim_tests PRIVATE cogddn_sim_glfw)

@@ -471,6 +471,41 @@ KbResult<int64_t> KbStore::count() const {
   return stmt->column_int(0);
 }
 
+KbResult<int64_t> KbStore::count_from_houses() const {
+  std::lock_guard lock(mu_);
+  auto stmt = sqlite_prepare(db_, "SELECT count(*) FROM kb_entries WHERE source != 'user'", false);
+  if (!stmt) return stmt.error().within(path_);
+  const int rc = stmt->step();
+  if (rc != SQLITE_ROW) return sqlite_error(db_, rc, path_);
+  return stmt->column_int(0);
+}
+
+KbResult<std::optional<int64_t>> KbStore::meta(const std::string& key) const {
+  std::lock_guard lock(mu_);
+  auto stmt = sqlite_prepare(db_, "SELECT value FROM kb_meta WHERE key = ?1", false);
+  if (!stmt) return stmt.error().within(path_);
+  stmt->bind(1, std::string_view(key));
+  const int rc = stmt->step();
+  if (rc == SQLITE_DONE) return std::optional<int64_t>{};
+  if (rc != SQLITE_ROW) return sqlite_error(db_, rc, path_);
+  return std::optional<int64_t>{stmt->column_int(0)};
+}
+
+KbStatus KbStore::set_meta(const std::string& key, int64_t value) {
+  std::lock_guard lock(mu_);
+  auto stmt = sqlite_prepare(
+      db_,
+      "INSERT INTO kb_meta (key, value) VALUES (?1, ?2) ON CONFLICT(key) DO UPDATE SET value = ?2",
+      false);
+  if (!stmt) return stmt.error().within(path_);
+  stmt->bind(1, std::string_view(key));
+  stmt->bind(2, value);
+  const int rc = stmt->step();
+  if (rc != SQLITE_DONE) return sqlite_error(db_, rc, path_);
+  local_commits_.fetch_add(1, std::memory_order_release);
+  return Ok{};
+}
+
 // ---------------------------------------------------------------------------------------
 // [SECTION] change tracking and checks
 // ---------------------------------------------------------------------------------------

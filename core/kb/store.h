@@ -91,6 +91,13 @@ class KbStore {
 
   KbResult<KbPage> list(const KbQuery& query) const;
   KbResult<int64_t> count() const;
+  // Entries whose source is not User: written from houses (the A* expert, reflection).
+  KbResult<int64_t> count_from_houses() const;
+
+  // A named integer the store keeps beside its entries ("generator_version": the house
+  // generator the expert and reflection entries came from); nullopt when never set.
+  KbResult<std::optional<int64_t>> meta(const std::string& key) const;
+  KbStatus set_meta(const std::string& key, int64_t value);
 
   // SQLite's PRAGMA data_version: changes when another connection (any process) committed.
   KbResult<int64_t> data_version() const;

@@ -47,9 +47,7 @@ Draw draw_episode(const CellSampling& spec, const InstructionIndex& index, World
       out.error = world.error();
       return out;
     }
-    std::set<std::string> present;
-    for (const core::GoalObject& g : world->oracle->objects_of(index.categories))
-      present.insert(g.category);
+    const std::set<std::string> present = world->oracle->categories_present(index.categories);
     if (present.empty()) {
       out.rejected.no_category++;
       continue;

@@ -126,6 +126,7 @@ core::Json eval_config_to_json(const EvalConfig& c) {
           {"resume", c.resume},
           {"max_steps", c.max_steps},
           {"solvable_only", c.solvable_only},
+          {"hidden_objects", c.hidden_objects},
           {"primitives", c.primitives},
           {"label", eval_label(c)}};
 }
@@ -186,6 +187,7 @@ core::Result<EvalConfig> eval_config_from_json(const core::JsonView& j) {
     flag("resume", c.resume);
     integer("max_steps", c.max_steps, 1, 10000);
     flag("solvable_only", c.solvable_only);
+    flag("hidden_objects", c.hidden_objects);
     flag("primitives", c.primitives);
     text("label", c.label);
   } catch (const core::JsonError& e) {

@@ -38,6 +38,9 @@ struct EvalConfig {
   // Redraw episodes no pose that sees a goal can be reached in. Off by default: DDN keeps
   // them, as failures, and the summary reports the solvable share per cell.
   bool solvable_only = false;
+  // Generated houses with some small objects shut in fridges and boxes, as ProcTHOR's
+  // (false: ":nohidden" houses, generator version 1).
+  bool hidden_objects = true;
   bool primitives = false;  // draw objects as primitives (fast start-up; tests)
   std::string label;        // the row name in tables; "" = from the agent configuration
 };

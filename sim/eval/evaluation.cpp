@@ -22,10 +22,12 @@
 #include "sim/eval/episode_pool.h"
 #include "sim/eval/episode_sampler.h"
 #include "sim/eval/eval_kb.h"
+#include "sim/eval/generator_check.h"
 #include "sim/eval/plots.h"
 #include "sim/eval/provenance.h"
 #include "sim/eval/scene_split.h"
 #include "sim/eval/summary.h"
+#include "sim/house/house_ref.h"
 
 namespace cogddn::sim {
 
@@ -97,6 +99,8 @@ core::Result<Splits> load_splits(const EvalConfig& c) {
       s.warnings.push_back("the seen and unseen instruction splits share " + std::to_string(n) +
                            " instructions");
   }
+  for (auto* houses : {&s.seen_houses, &s.unseen_houses})
+    for (std::string& ref : *houses) ref = with_hidden_objects(ref, c.hidden_objects);
   return s;
 }
 
@@ -140,6 +144,7 @@ core::Result<core::EpisodeSet> sample_all(const EvalConfig& c, const Splits& spl
                   {"rounds", eval_rounds(c)},
                   {"max_steps", c.max_steps},
                   {"solvable_only", c.solvable_only},
+                  {"generator_version", c.hidden_objects ? kGeneratorVersion : 1},
                   {"cell_seeds", cell_seeds}};
   return set;
 }
@@ -162,6 +167,7 @@ struct GivenEpisodes {
 core::Result<GivenEpisodes> read_given_episodes(const EvalConfig& config) {
   auto set = core::read_episode_set(config.episodes_file);
   if (!set) return set.error();
+  if (auto ok = check_episode_houses(*set, config.episodes_file); !ok) return ok.error();
   int max_round = 1;
   for (const core::EvalEpisode& e : set->episodes) max_round = std::max(max_round, e.round);
   if (config.reflection_rounds > 0 && config.reflection_rounds != max_round)
@@ -174,16 +180,52 @@ core::Result<GivenEpisodes> read_given_episodes(const EvalConfig& config) {
   return GivenEpisodes{std::move(set).value(), max_round};
 }
 
-// The knowledge base the episodes start from (an empty one without kb_path).
-core::Result<core::KbSnapshot> load_source_kb(const EvalConfig& config) {
-  if (config.kb_path.empty()) return core::KbSnapshot();
+// The generator version of the evaluation's generated houses; nullopt when it runs only in
+// house files.
+std::optional<int> eval_house_version(const EvalConfig& config,
+                                      const std::optional<core::EpisodeSet>& given) {
+  if (given) {
+    for (const core::EvalEpisode& e : given->episodes)
+      if (e.spec.house.rfind("gen:", 0) == 0) return recorded_generator_version(*given);
+    return std::nullopt;
+  }
+  const bool generated =
+      config.seen_scenes.rfind("gen:", 0) == 0 || config.unseen_scenes.rfind("gen:", 0) == 0;
+  if (!generated) return std::nullopt;
+  return config.hidden_objects ? kGeneratorVersion : 1;
+}
+
+struct SourceKb {
+  core::KbSnapshot snapshot;
+  std::string warning;  // the base came from unseen houses ("" when not)
+};
+
+// The knowledge base the episodes start from (an empty one without kb_path). A base built
+// from houses of another generator version is refused; one built from unseen houses is
+// warned about.
+core::Result<SourceKb> load_source_kb(const EvalConfig& config, std::optional<int> house_version,
+                                      const std::vector<std::string>& unseen_houses) {
+  if (config.kb_path.empty()) return SourceKb{};
   core::KbOpenOptions options;
   options.create_if_missing = false;
   auto store = core::KbStore::open(config.kb_path, options);
   if (!store) return store.error().as_error().within("kb_path");
+  if (house_version)
+    if (auto ok = check_kb_houses(**store, *house_version); !ok)
+      return ok.error().within("kb_path");
   auto snap = core::KbSnapshot::load(**store);
   if (!snap) return snap.error().as_error().within("kb_path");
-  return std::move(snap).value();
+  return SourceKb{std::move(snap).value(), kb_unseen_overlap_warning(**store, unseen_houses)};
+}
+
+// The houses of the unseen-scene cells.
+std::vector<std::string> unseen_houses(const Splits& splits,
+                                       const std::optional<core::EpisodeSet>& given) {
+  if (!given) return splits.unseen_houses;
+  std::set<std::string> houses;
+  for (const core::EvalEpisode& e : given->episodes)
+    if (e.cell.rfind("unseen-", 0) == 0) houses.insert(e.spec.house);
+  return {houses.begin(), houses.end()};
 }
 
 // Where an evaluation writes.
@@ -248,6 +290,7 @@ struct Evaluation::State {
   EvalConfig config;
   Splits splits;
   std::optional<core::EpisodeSet> given;  // from episodes_file, or out_dir/episodes.json on resume
+  std::optional<int> house_version;       // of the generated houses it runs in (none: files only)
   std::string out_dir;
   bool temp_out = false;
   std::string source_fingerprint;
@@ -331,10 +374,12 @@ core::Result<std::unique_ptr<Evaluation>> Evaluation::start(EvalConfig config) {
   }
   s->config = std::move(config);
 
-  auto source = load_source_kb(s->config);
+  s->house_version = eval_house_version(s->config, s->given);
+  auto source = load_source_kb(s->config, s->house_version, unseen_houses(s->splits, s->given));
   if (!source) return source.error();
-  s->source_fingerprint = source->fingerprint();
-  s->source_entries = source->size();
+  s->source_fingerprint = source->snapshot.fingerprint();
+  s->source_entries = source->snapshot.size();
+  if (!source->warning.empty()) s->splits.warnings.push_back(source->warning);
 
   auto out = make_out_dir(s->config);
   if (!out) return out.error();
@@ -521,6 +566,10 @@ core::Status Evaluation::State::open_outputs(RunResources& run) {
   auto store = open_eval_kb(config.kb_path, out_dir + "/kb.sqlite");
   if (!store) return store.error();
   run.store = std::move(store).value();
+  // Its reflections come from this evaluation's houses.
+  if (house_version)
+    if (auto ok = run.store->set_meta("generator_version", *house_version); !ok)
+      return ok.error().as_error();
   auto log = KbWritesLog::open(out_dir + "/kb_writes.jsonl");
   if (!log) return log.error();
   writes_log = std::move(log).value();

@@ -13,6 +13,8 @@
 #include "core/reason/builtin/expert_annotator.h"
 #include "core/reason/openai/prompt_inputs.h"
 #include "core/session/run_writer.h"
+#include "sim/eval/generator_check.h"
+#include "sim/house/house_ref.h"
 #include "sim/nav/start_poses.h"
 
 namespace cogddn::sim {
@@ -49,6 +51,13 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
     std::filesystem::create_directories(spec.frames_dir, ec);
     if (ec) return core::Error{spec.frames_dir, "cannot create directory: " + ec.message()};
   }
+  // One base, one generator version: entries from other houses would not mean the same.
+  const int version = spec.hidden_objects ? kGeneratorVersion : 1;
+  if (auto ok = check_kb_houses(store, version); !ok) return ok.error();
+  if (auto ok = record_kb_scenes(store, version, spec.first_scene_seed,
+                                 spec.first_scene_seed + spec.scene_count - 1);
+      !ok)
+    return ok.error();
   std::vector<std::string> all_categories;
   for (const core::Category& c : table.all()) all_categories.push_back(c.name);
   const core::Perception perception(spec.perception, table);
@@ -60,8 +69,9 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
     if (++draws > spec.episodes * 20 + 100)
       return core::Error{"kb build",
                          "too many unsolvable draws; check the scenes and instructions"};
-    const std::string house_ref =
-        "gen:" + std::to_string(spec.first_scene_seed + rng.below(spec.scene_count));
+    const std::string house_ref = with_hidden_objects(
+        "gen:" + std::to_string(spec.first_scene_seed + rng.below(spec.scene_count)),
+        spec.hidden_objects);
     auto world = factory.world(house_ref);
     if (!world) return world.error();
     std::set<std::string> present;

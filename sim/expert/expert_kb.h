@@ -20,6 +20,7 @@ struct ExpertKbSpec {
   uint64_t seed = 0;
   uint64_t first_scene_seed = 0;  // houses gen:first .. first + scene_count - 1
   uint64_t scene_count = 200;
+  bool hidden_objects = true;  // false: the ":nohidden" houses
   std::string instructions;  // DDN-format file or demands.json:part; "" = assets/demands.json:seen
   std::string frames_dir;    // PNGs of the entries' frames; "" = none
   core::PerceptionSpec perception;  // the same perception the agent will have (noisy by default)

@@ -8,6 +8,7 @@
 
 #include "sim/house/floor_plan.h"
 #include "sim/house/furnish.h"
+#include "sim/house/hidden_objects.h"
 #include "sim/house/room_spec.h"
 
 namespace cogddn::sim {
@@ -275,7 +276,7 @@ Json metadata(const GeneratorSpec& spec, const gen::FloorPlan& plan, const gen::
               {"agent", agent},
               {"warnings", Json::object()},
               {"generator", Json{{"name", "cogddn"},
-                                 {"version", kGeneratorVersion},
+                                 {"version", generator_version(spec)},
                                  {"seed", spec.seed},
                                  {"rooms", spec.rooms}}}};
 }
@@ -284,9 +285,17 @@ Json metadata(const GeneratorSpec& spec, const gen::FloorPlan& plan, const gen::
 
 // ---- [generate_house] -------------------------------------------------------------------
 
+int generator_version(const GeneratorSpec& spec) {
+  return spec.hidden_objects ? kGeneratorVersion : 1;
+}
+
+std::string generator_ref(const GeneratorSpec& spec) {
+  return "gen:" + std::to_string(spec.seed) + (spec.rooms ? ":" + std::to_string(spec.rooms) : "") +
+         (spec.hidden_objects ? "" : ":nohidden");
+}
+
 core::Result<House> generate_house(const GeneratorSpec& spec, const core::CategoryTable& table) {
-  const std::string source =
-      "gen:" + std::to_string(spec.seed) + (spec.rooms ? ":" + std::to_string(spec.rooms) : "");
+  const std::string source = generator_ref(spec);
   if (spec.rooms < 0 || spec.rooms > 8)
     return core::Error{source, "rooms must be 0 (drawn from the room-spec mix) or 1 to 8, not " +
                                    std::to_string(spec.rooms)};
@@ -298,13 +307,18 @@ core::Result<House> generate_house(const GeneratorSpec& spec, const core::Catego
   const gen::RoomSpec& room_spec = gen::choose_room_spec(plan_rng, spec.rooms);
   auto plan = gen::make_floor_plan(room_spec, plan_rng, table);
   if (!plan) return plan.error().within(source);
-  const gen::Furnishing furnishing = gen::furnish(*plan, furniture_rng, table);
+  gen::Furnishing furnishing = gen::furnish(*plan, furniture_rng, table);
+  if (spec.hidden_objects) {
+    core::Rng hidden_rng(core::derive_seed(spec.seed, core::hash_string("hidden objects")));
+    gen::enclose_small_objects(furnishing, hidden_rng, table, gen::kProcThorEnclosedShare);
+  }
 
   House house;
   house.source = source;
   add_rooms_and_walls(*plan, look_rng, house);
   add_doors_and_windows(*plan, house);
   add_objects(*plan, furnishing, table, house);
+  mark_enclosed_objects(house, table);
   house.procedural_parameters = procedural_parameters(*plan, look_rng);
   house.metadata = metadata(spec, *plan, furnishing);
   return house;

@@ -106,9 +106,22 @@ double House::floor_area_m2() const {
 std::vector<size_t> House::objects_of(const std::vector<std::string>& categories) const {
   std::vector<size_t> out;
   for (size_t i = 0; i < objects.size(); ++i)
-    if (std::find(categories.begin(), categories.end(), objects[i].category) != categories.end())
+    if (!objects[i].enclosed &&
+        std::find(categories.begin(), categories.end(), objects[i].category) != categories.end())
       out.push_back(i);
   return out;
+}
+
+void mark_enclosed_objects(House& house, const core::CategoryTable& table) {
+  constexpr double kBelowTopM = 0.05;
+  for (Object& o : house.objects) {
+    o.enclosed = false;
+    if (o.parent < 0 || size_t(o.parent) >= house.objects.size()) continue;
+    const Object& parent = house.objects[size_t(o.parent)];
+    const core::Category* cat = table.find(parent.category);
+    if (!cat || !cat->openable || cat->name == "Toilet") continue;
+    o.enclosed = o.position.y < parent.position.y + parent.size_m.y / 2 - kBelowTopM;
+  }
 }
 
 }  // namespace cogddn::sim

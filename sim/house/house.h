@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/agent/pose.h"
+#include "core/catalog/category_table.h"
 #include "core/common/geometry.h"
 #include "core/common/json_view.h"
 
@@ -65,6 +66,9 @@ struct Object {
   // Resolved at load time from the asset database or the category table; not saved.
   std::string category;  // "Mug"
   Vec3 size_m;           // bounding-box extents in the asset frame
+  // Inside a closed receptacle (a fridge, a box): never drawn, never a target. DDN's action
+  // space has no Open, so such an instance cannot be the object found (mark_enclosed_objects).
+  bool enclosed = false;
 
   double yaw_deg() const { return rotation_deg.y; }
   // The four x-z corners of its rotated footprint.
@@ -90,8 +94,15 @@ struct House {
   // x-z bounds of all floor polygons: {min, max}
   std::pair<Vec2, Vec2> bounds() const;
   double floor_area_m2() const;
-  // Indices into `objects` of those whose category is one of `categories` (a run's goals).
+  // Indices into `objects` of those whose category is one of `categories` and that can be
+  // seen (not enclosed): a run's goals.
   std::vector<size_t> objects_of(const std::vector<std::string>& categories) const;
 };
+
+// Sets Object::enclosed: a child of a closed-openable receptacle (openable in the category
+// table; a Toilet opens only its lid) whose centre lies more than 5 cm below the receptacle's
+// top, i.e. inside it. ProcTHOR's houses store fridge contents this way; called by the loader
+// and the generator, after categories and sizes are resolved.
+void mark_enclosed_objects(House& house, const core::CategoryTable& table);
 
 }  // namespace cogddn::sim

@@ -8,7 +8,9 @@ namespace cogddn::sim {
 
 namespace {
 
-constexpr const char* kForm = "expected gen:<seed>[:<rooms>], a decimal seed and 1 to 8 rooms";
+constexpr const char* kForm =
+    "expected gen:<seed>[:<rooms>][:nohidden], a decimal seed and 1 to 8 rooms";
+constexpr const char* kNoHidden = ":nohidden";
 
 // A whole decimal number, no sign or spaces.
 template <class T>
@@ -25,11 +27,17 @@ std::optional<T> parse_decimal(const std::string& text) {
 
 core::Result<std::optional<GeneratorSpec>> parse_generator_ref(const std::string& ref) {
   if (ref.rfind("gen:", 0) != 0) return std::optional<GeneratorSpec>{};
-  const std::string body = ref.substr(4);
+  std::string body = ref.substr(4);
+  GeneratorSpec spec;
+  const size_t n = std::char_traits<char>::length(kNoHidden);
+  if (body.size() > n && body.compare(body.size() - n, n, kNoHidden) == 0) {
+    spec.hidden_objects = false;
+    body.resize(body.size() - n);
+  }
   const size_t colon = body.find(':');
   const auto seed = parse_decimal<uint64_t>(body.substr(0, colon));
   if (!seed) return core::Error{ref, std::string("bad seed; ") + kForm};
-  GeneratorSpec spec{*seed, 0};
+  spec.seed = *seed;
   if (colon != std::string::npos) {
     const auto rooms = parse_decimal<int>(body.substr(colon + 1));
     if (!rooms || *rooms < 1 || *rooms > 8)
@@ -37,6 +45,13 @@ core::Result<std::optional<GeneratorSpec>> parse_generator_ref(const std::string
     spec.rooms = *rooms;
   }
   return std::optional<GeneratorSpec>{spec};
+}
+
+std::string with_hidden_objects(const std::string& ref, bool hidden) {
+  if (hidden || ref.rfind("gen:", 0) != 0) return ref;
+  const size_t n = std::char_traits<char>::length(kNoHidden);
+  if (ref.size() > n && ref.compare(ref.size() - n, n, kNoHidden) == 0) return ref;
+  return ref + kNoHidden;
 }
 
 core::Result<House> load_house_ref(const std::string& ref, const AssetResolver& assets) {

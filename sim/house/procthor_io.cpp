@@ -181,6 +181,7 @@ core::Result<House> parse_house(const Json& json, const std::string& source,
 
     std::set<std::string> ids;
     if (auto objects = root.get("objects")) read_objects(*objects, -1, assets, house, ids);
+    mark_enclosed_objects(house, assets.table());
     house.extra = extras(json, {"rooms", "walls", "doors", "windows", "objects",
                                 "proceduralParameters", "metadata"});
   } catch (const JsonError& e) {

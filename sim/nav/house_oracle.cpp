@@ -28,6 +28,10 @@ HouseOracle::HouseOracle(const House& house, Occupancy occupancy, const core::Ag
     : house_(&house), occ_(std::move(occupancy)), agent_(agent) {
   for (size_t i = 0; i < house.objects.size(); ++i) {
     const Object& o = house.objects[i];
+    if (o.enclosed) {
+      enclosed_categories_.insert(o.category);
+      continue;  // shut in a receptacle: never a target
+    }
     candidates_.push_back({{o.id, o.category, o.position, o.size_m, object_instance_id(i)},
                            top_level_of(house, int(i))});
   }
@@ -58,6 +62,15 @@ std::vector<core::GoalObject> HouseOracle::objects_of(
     const std::vector<std::string>& categories) const {
   std::vector<core::GoalObject> out;
   for (const Candidate* c : matching(categories)) out.push_back(c->goal);
+  return out;
+}
+
+std::set<std::string> HouseOracle::categories_present(
+    const std::vector<std::string>& categories) const {
+  std::set<std::string> out;
+  for (const Candidate* c : matching(categories)) out.insert(c->goal.category);
+  for (const std::string& c : categories)
+    if (enclosed_categories_.count(c)) out.insert(c);
   return out;
 }
 

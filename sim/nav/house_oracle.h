@@ -1,9 +1,13 @@
 // The simulator's Oracle: privileged knowledge of one house for the evaluator, the expert
 // and the oracle agent (never for reasoners). Goal candidates are the house's objects and
 // its doors and windows (a hole's category is its asset's, e.g. Doorway or Window, and its
-// centre is the middle of the hole on wall0).
+// centre is the middle of the hole on wall0). Objects shut inside a receptacle
+// (Object::enclosed) are never candidates: the expert, the oracle agent and the metrics aim
+// at what can be seen.
 #pragma once
 
+#include <set>
+#include <string>
 #include <vector>
 
 #include "core/env/oracle.h"
@@ -34,6 +38,9 @@ class HouseOracle : public core::Oracle {
                                         const std::vector<std::string>& categories) const override;
   LatticePlan expert_lattice_plan(const core::Pose& from,
                                   const std::vector<std::string>& categories) const;
+  // Which of `categories` the house holds at all, enclosed instances included: episode
+  // sampling draws from these, as DDN's does from a scene's object list.
+  std::set<std::string> categories_present(const std::vector<std::string>& categories) const;
 
   const Occupancy& occupancy() const { return occ_; }
   const House& house() const { return *house_; }
@@ -50,6 +57,7 @@ class HouseOracle : public core::Oracle {
   Occupancy occ_;
   core::AgentSpec agent_;
   std::vector<Candidate> candidates_;
+  std::set<std::string> enclosed_categories_;  // of the objects left out as enclosed
 };
 
 }  // namespace cogddn::sim

@@ -592,11 +592,13 @@ void add_rooms(Builder& b, const House& house, const WallHeights& heights) {
   }
 }
 
-// [objects] each object's mesh, in a chunk of the room it stands in
+// [objects] each object's mesh, in a chunk of the room it stands in; what is shut inside a
+// receptacle is not drawn (its door is closed: no pose could see it)
 void add_objects(Builder& b, const SceneContext& s, const MeshLookup& meshes) {
   std::map<const Mesh*, int> texture_base;
   for (size_t i = 0; i < s.house.objects.size(); ++i) {
     const Object& o = s.house.objects[i];
+    if (o.enclosed) continue;
     const Room* room = s.house.room_at(o.position.xz());
     const int r = room ? s.room_of(room->id) : -1;
     b.begin_chunk(r >= 0 ? ChunkRooms::Listed : ChunkRooms::Anywhere,

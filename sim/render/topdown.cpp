@@ -134,7 +134,7 @@ core::Image render_topdown(const House& house, const TopdownOverlay& overlay,
     for (size_t i = 0; i < house.objects.size(); ++i) {
       const Object& o = house.objects[i];
       const int want = goal[i] ? 2 : o.parent >= 0 ? 1 : 0;
-      if (want != pass) continue;
+      if (want != pass || o.enclosed) continue;
       const std::vector<std::vector<cv::Point>> polys{outline(proj, o.footprint())};
       cv::fillPoly(m, polys,
                    goal[i]     ? kGoalFill

@@ -51,12 +51,15 @@ void expect_same_records(const std::vector<core::Json>& got, const std::vector<c
 
 TEST(Golden, EvaluationReproducesItsResultsByteForByte) {
   const std::string out = scratch("eval") + "/eval";
-  const int rc = test::run_to_end({COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5",
-                                   "--episodes", "3", "--reflection-rounds", "2", "--jobs", "1",
-                                   "--primitives", "--solvable-only", "--quiet", "--out", out},
-                                  out + ".log");
+  const int rc =
+      test::run_to_end({COGDDN_EXE, "eval", "--perception", "noisy", "--seed", "5", "--episodes",
+                        "3", "--reflection-rounds", "2", "--jobs", "1", "--primitives",
+                        "--solvable-only", "--hidden-objects", "none", "--quiet", "--out", out},
+                       out + ".log");
   ASSERT_EQ(rc, 0) << test::read_file_text(out + ".log");
-  const std::string got = test::read_file_text(out + "/results.jsonl");
+  // The houses are version 1's byte for byte; only their references now say so.
+  std::string got = test::read_file_text(out + "/results.jsonl");
+  for (size_t at; (at = got.find(":nohidden\"")) != std::string::npos;) got.erase(at, 9);
   const std::string want = test::read_file_text(kGolden + "eval_noisy_seed5_results.jsonl");
   ASSERT_FALSE(want.empty());
   EXPECT_TRUE(got == want)
@@ -67,7 +70,7 @@ TEST(Golden, CliRunReproducesItsTrace) {
   const std::string out = scratch("run") + "/run";
   const int rc = test::run_to_end(
       {COGDDN_EXE, "run", "--seed", "7", "--demand", "I am thirsty", "--perception", "noisy",
-       "--primitives", "--quiet", "--max-steps", "40", "--out", out},
+       "--primitives", "--hidden-objects", "none", "--quiet", "--max-steps", "40", "--out", out},
       out + ".log");
   ASSERT_EQ(rc, 0) << test::read_file_text(out + ".log");
   expect_same_records(read_lines(out + "/trace.jsonl"),
@@ -80,7 +83,7 @@ TEST(Golden, SessionTakesTheSameStepsAsTheCliRun) {
   auto factory = sim::RunFactory::create(fspec);
   ASSERT_TRUE(factory.ok()) << factory.error().message();
   sim::RunRequest req;
-  req.house = "gen:7";
+  req.house = "gen:7:nohidden";
   req.demand = "I am thirsty";
   req.max_steps = 40;
   req.seed = 7;

@@ -98,8 +98,10 @@ TEST(Generator, DifferentSeedsGiveDifferentHouses) {
 // Pins the bytes of version 1, so a change that alters houses cannot go unnoticed: if it
 // fails on purpose, bump kGeneratorVersion and update the digests; if it fails on another
 // machine or compiler, determinism broke.
-TEST(Generator, VersionOneOutputIsPinned) {
-  EXPECT_EQ(kGeneratorVersion, 1);
+// Version 1's houses (":nohidden" now) are pinned in tests/golden/generator_v1_sha256.txt
+// (hidden_objects_test.cpp); these are version 2's.
+TEST(Generator, VersionTwoOutputIsPinned) {
+  EXPECT_EQ(kGeneratorVersion, 2);
   std::string digests;
   for (uint64_t s : {0, 1, 2}) {
     char buf[24];
@@ -107,7 +109,7 @@ TEST(Generator, VersionOneOutputIsPinned) {
                   (unsigned long long)core::hash_string(house_to_text(generate(s))));
     digests += buf;
   }
-  EXPECT_EQ(digests, "4374a839c0120c27 98505a1ca5c058cb 81094481044f1916 ");
+  EXPECT_EQ(digests, "16b304d6635506ff 6ee3860588bbf81a 7e55562ab0752108 ");
 }
 
 TEST(Generator, SavingTheReloadedHouseGivesTheSameBytes) {
@@ -126,6 +128,7 @@ TEST(Generator, SavingTheReloadedHouseGivesTheSameBytes) {
         EXPECT_EQ(back->objects[i].category, h.objects[i].category);
         EXPECT_EQ(back->objects[i].size_m, h.objects[i].size_m);
         EXPECT_EQ(back->objects[i].parent, h.objects[i].parent);
+        EXPECT_EQ(back->objects[i].enclosed, h.objects[i].enclosed) << h.objects[i].id;
       }
     }
 }
@@ -354,8 +357,12 @@ TEST(Generator, NothingStandsInAClosedReceptacle) {
   for (const House& h : mix_houses())
     for (const Object& o : h.objects) {
       if (o.parent < 0) continue;
-      ++children;
       const Object& parent = h.objects[size_t(o.parent)];
+      if (o.enclosed) {  // shut inside (hidden_objects_test.cpp), never on top
+        EXPECT_TRUE(closed.count(parent.category)) << o.id << " in " << parent.id;
+        continue;
+      }
+      ++children;
       const core::Category& pc = category(parent);
       EXPECT_FALSE(closed.count(parent.category)) << o.id << " in " << parent.id;
       EXPECT_TRUE(pc.holds_objects) << o.id << " on " << parent.id;
@@ -388,7 +395,7 @@ TEST(Generator, FloorFurnitureFootprintsDoNotOverlap) {
 TEST(Generator, SmallObjectsStandOnTheirReceptaclesTop) {
   for (const House& h : mix_houses())
     for (const Object& o : h.objects) {
-      if (o.parent < 0) continue;
+      if (o.parent < 0 || o.enclosed) continue;  // enclosed: inside (hidden_objects_test.cpp)
       const Object& p = h.objects[size_t(o.parent)];
       const Box c = bounds(o.footprint()), pb = bounds(p.footprint());
       EXPECT_TRUE(c.x0 >= pb.x0 - 1e-4 && c.z0 >= pb.z0 - 1e-4 && c.x1 <= pb.x1 + 1e-4 &&

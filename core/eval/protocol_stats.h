@@ -1,6 +1,7 @@
 // What kind of episodes a cell held, so a table can be read against DDN's: how many could be
 // solved at all, how many started already in view of a goal, how far the goals were
-// (geodesic, start to the nearest pose that sees one) and how NSR falls with that distance,
+// (geodesic, from the start to the success region: free floor within the success distance of
+// a goal object, as SPL's shortest path) and how NSR falls with that distance,
 // and the results per goal category. Pure functions of the results, like aggregate.h.
 #pragma once
 

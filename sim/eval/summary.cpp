@@ -80,7 +80,9 @@ std::string episodes_markdown(const SummaryInputs& in) {
                        ") |";
     out += "\n";
   }
-  out += "\nNSR by distance: per cent, with the episodes in the bin in brackets.\n";
+  out +=
+      "\nGeodesic: the start's shortest path to free floor within 1.5 m of a goal object (SPL's "
+      "l). NSR by distance: per cent, with the episodes in the bin in brackets.\n";
   if (!in.rejected.empty()) {
     out +=
         "\nDraws sampling rejected:\n\n| Cell | unsolvable | no usable category |\n"

@@ -61,6 +61,10 @@ eval_into() {
   "$COGDDN" eval "$@" "${again[@]}" --out "$out"
 }
 
+step "how close DDN's val instructions are to train"
+python3 scripts/instruction_overlap.py --ddn "$DDN" --out "$RESULTS/instruction_overlap.json" >/dev/null
+echo "$RESULTS/instruction_overlap.json"
+
 step "expert knowledge base: $KB_EPISODES A* trajectories in the seen houses gen:0-199"
 if [ ! -f "$kb" ]; then
   "$COGDDN" kb build --kb "$kb.tmp" --episodes "$KB_EPISODES" --seed "$SEED" --scenes 0-199 \

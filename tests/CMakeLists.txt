@@ -85,5 +85,6 @@ add_dependencies(golden_tests cogddn)
 
 # The command line as a new user meets it (tests/cli).
 cogddn_test_binary(cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-target_compile_definitions(cli_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>")
+target_compile_definitions(cli_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>"
+                           COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests cogddn)

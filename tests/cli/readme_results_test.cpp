@@ -1,0 +1,130 @@
+// The README's results section is what scripts/paper_table.sh wrote: it equals
+// results/table.md, and every number in its tables is the committed results/summary.json's
+// (formatted as the script formats it). Editing either by hand makes this fail.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cogddn {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::string kRoot = COGDDN_SOURCE_DIR;
+const std::vector<std::string> kCells = {"seen-seen", "seen-unseen", "unseen-seen",
+                                         "unseen-unseen"};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string pct(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", 100 * fraction);
+  return text;
+}
+
+// The README's generated section, between its markers.
+std::string readme_section() {
+  const std::string readme = read_text(kRoot + "/README.md");
+  const std::string begin = "<!-- paper-table:begin -->\n", end = "<!-- paper-table:end -->";
+  const size_t a = readme.find(begin), b = readme.find(end);
+  if (a == std::string::npos || b == std::string::npos || b < a) return "";
+  return readme.substr(a + begin.size(), b - a - begin.size());
+}
+
+// The cells of the table line whose first cell is `label`; empty when there is none.
+std::vector<std::string> line_cells(const std::string& section, const std::string& label) {
+  const size_t at = section.find("\n| " + label + " |");
+  if (at == std::string::npos) return {};
+  const std::string line = section.substr(at + 1, section.find('\n', at + 1) - at - 1);
+  std::vector<std::string> cells;
+  std::stringstream parts(line.substr(1));
+  for (std::string cell; std::getline(parts, cell, '|');) {
+    const size_t lo = cell.find_first_not_of(' '), hi = cell.find_last_not_of(' ');
+    cells.push_back(lo == std::string::npos ? "" : cell.substr(lo, hi - lo + 1));
+  }
+  return cells;
+}
+
+// NSR, SPL and SSR of each cell, as the table shows them.
+std::vector<std::string> expected_numbers(const Json& row) {
+  std::vector<std::string> out;
+  for (const std::string& cell : kCells) {
+    if (!row["cells"].contains(cell)) {
+      out.insert(out.end(), {"-", "-", "-"});
+      continue;
+    }
+    const Json& c = row["cells"][cell];
+    for (const char* m : {"nsr", "spl", "ssr"}) out.push_back(pct(c[m].get<double>()));
+  }
+  return out;
+}
+
+void expect_row(const std::string& section, const Json& row, size_t first_number) {
+  const std::string label = row["label"];
+  const std::vector<std::string> cells = line_cells(section, label);
+  ASSERT_EQ(cells.size(), first_number + 12) << "the README has no full line for " << label;
+  const std::vector<std::string> want = expected_numbers(row);
+  for (size_t i = 0; i < want.size(); ++i)
+    EXPECT_EQ(cells[first_number + i], want[i]) << label << ", column " << first_number + i;
+}
+
+TEST(ReadmeResults, TheSectionIsTheGeneratedTable) {
+  const std::string section = readme_section();
+  ASSERT_FALSE(section.empty()) << "README.md lacks the paper-table markers";
+  EXPECT_EQ(section, read_text(kRoot + "/results/table.md"))
+      << "README.md's results section differs from results/table.md: run scripts/paper_table.sh";
+}
+
+TEST(ReadmeResults, EveryNumberIsTheCommittedSummarys) {
+  const std::string section = readme_section();
+  const std::string text = read_text(kRoot + "/results/summary.json");
+  ASSERT_FALSE(text.empty()) << "no results/summary.json";
+  const Json summary = Json::parse(text);
+  // The main table comes first; the ablations repeat the CogDDN label in their own table.
+  const size_t split = section.find("\nAblations");
+  ASSERT_NE(split, std::string::npos) << "no ablations table";
+  const std::string main_table = section.substr(0, split), ablations = section.substr(split);
+  int rows = 0;
+  for (const Json& row : summary["paper"]) {
+    expect_row(main_table, row, 2);
+    ++rows;
+  }
+  for (const Json& row : summary["main"]) {
+    expect_row(main_table, row, 2);
+    ++rows;
+  }
+  for (const Json& row : summary["ablations"]) {
+    expect_row(ablations, row, 1);
+    ++rows;
+  }
+  EXPECT_GE(rows, 3 + 4 + 2);
+  for (const Json& round : summary["reflection"]["rounds"]) {
+    const std::vector<std::string> cells =
+        line_cells(section, std::to_string(round["round"].get<int>()));
+    ASSERT_EQ(cells.size(), 5u) << "reflection round " << round["round"];
+    const Json& o = round["overall"];
+    EXPECT_EQ(cells[1], std::to_string(o["episodes"].get<long>()));
+    EXPECT_EQ(cells[2], pct(o["nsr"]));
+    EXPECT_EQ(cells[3], pct(o["spl"]));
+    EXPECT_EQ(cells[4], pct(o["ssr"]));
+  }
+  const Json& real = summary["real_houses"]["cells"]["unseen-unseen"];
+  const std::string line = std::to_string(real["episodes"].get<long>()) + " episodes, NSR " +
+                           pct(real["nsr"]) + ", SPL " + pct(real["spl"]) + ", SSR " +
+                           pct(real["ssr"]);
+  EXPECT_NE(section.find(line), std::string::npos) << "real houses: " << line;
+}
+
+}  // namespace
+}  // namespace cogddn

@@ -34,7 +34,8 @@ TEST(GeneratorCheck, AnEpisodesFileFromOtherHousesIsRefused) {
   EXPECT_NE(old.error().message().find("gen:N:nohidden"), std::string::npos);
   EXPECT_TRUE(check_episode_houses(one_episode("gen:3:nohidden", core::Json::object()), "a"));
   EXPECT_TRUE(check_episode_houses(one_episode("gen:3", {{"generator_version", 2}}), "a"));
-  EXPECT_FALSE(check_episode_houses(one_episode("gen:3:nohidden", {{"generator_version", 2}}), "a"));
+  EXPECT_FALSE(
+      check_episode_houses(one_episode("gen:3:nohidden", {{"generator_version", 2}}), "a"));
   EXPECT_TRUE(check_episode_houses(one_episode("/houses/a.json", core::Json::object()), "a"))
       << "house files have no generator version";
 }
@@ -70,8 +71,7 @@ TEST(GeneratorCheck, AKnowledgeBaseFromOtherHousesIsRefused) {
   auto e = Evaluation::start(c);
   ASSERT_FALSE(e.ok());
   EXPECT_NE(e.error().message().find("kb.sqlite"), std::string::npos) << e.error().message();
-  EXPECT_NE(e.error().message().find("version 2 houses"), std::string::npos)
-      << e.error().message();
+  EXPECT_NE(e.error().message().find("version 2 houses"), std::string::npos) << e.error().message();
 }
 
 TEST(GeneratorCheck, ABaseBuiltFromUnseenHousesIsWarnedAbout) {

@@ -17,8 +17,9 @@ namespace cogddn::sim::gen {
 inline constexpr double kProcThorEnclosedShare = 6.0 / 162.0;
 
 // Adds objects inside the house's fridges and boxes (the closed receptacles ProcTHOR fills)
-// until they are about `share` of all small objects: the count is drawn so that its
-// expectation is exact. Each goes into one of them drawn at random, its category as often as
+// until they are about `share` of all small objects: the count is drawn with that
+// expectation, and one that does not fit is drawn again (four times at most). Each goes into
+// one of them drawn at random, its category as often as
 // ProcTHOR's receptacle table has it there (eggs, lettuce, tomatoes... in a fridge; a ball, a
 // cup or a pencil in a box), wholly inside the receptacle's box. Returns how many.
 int enclose_small_objects(Furnishing& f, core::Rng& rng, const core::CategoryTable& table,

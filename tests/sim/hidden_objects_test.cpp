@@ -17,8 +17,8 @@
 #include "sim/nav/house_oracle.h"
 #include "sim/nav/occupancy.h"
 #include "sim/render/osmesa_context.h"
-#include "sim/render/primitives.h"
 #include "sim/render/renderer.h"
+#include "tests/sim/box_meshes.h"
 #include "tests/sim/tiny_houses.h"
 #include "tests/test_paths.h"
 
@@ -130,12 +130,8 @@ TEST(HiddenObjects, TheOracleNeverTargetsThemButSamplingSeesTheCategory) {
 }
 
 TEST(HiddenObjects, NoPoseAroundTheirReceptacleSeesThem) {
-  auto box = make_primitive("box", {1, 1, 1}, {0.6f, 0.5f, 0.4f});
-  ASSERT_TRUE(box.ok()) << box.error().message();
-  const Mesh mesh = std::move(box).value();
-  const MeshLookup boxes = [&mesh](const std::string&, const std::string&) -> const Mesh& {
-    return mesh;
-  };
+  const test::BoxMeshes box_meshes;
+  const MeshLookup boxes = box_meshes.lookup();
   auto context = OsMesaContext::create();
   ASSERT_TRUE(context.ok()) << context.error().message();
   int receptacles = 0, views = 0, receptacle_seen = 0;

@@ -14,9 +14,9 @@
 #include "core/perception/perception.h"
 #include "sim/house/instance_ids.h"
 #include "sim/render/osmesa_context.h"
-#include "sim/render/primitives.h"
 #include "sim/render/renderer.h"
 #include "tests/core/synthetic_frames.h"
+#include "tests/sim/box_meshes.h"
 #include "tests/sim/tiny_houses.h"
 
 namespace cogddn::sim {
@@ -89,12 +89,8 @@ std::vector<core::Vec2> standing_spots(const House& house) {
 
 TEST(PerceptionRender, OracleBoxesOfFullyVisibleObjectsMatchTheHousesBoxes) {
   COGDDN_NEEDS_SHARED_DATA();
-  auto box_mesh = make_primitive("box", {1, 1, 1}, {0.6f, 0.5f, 0.4f});
-  ASSERT_TRUE(box_mesh.ok()) << box_mesh.error().message();
-  const Mesh mesh = std::move(box_mesh).value();
-  const MeshLookup boxes = [&mesh](const std::string&, const std::string&) -> const Mesh& {
-    return mesh;
-  };
+  const test::BoxMeshes box_meshes;
+  const MeshLookup boxes = box_meshes.lookup();
   auto context = OsMesaContext::create();
   ASSERT_TRUE(context.ok()) << context.error().message();
   CameraSpec camera;

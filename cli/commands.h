@@ -13,6 +13,7 @@ void add_serve_commands(CLI::App& app);   // serve (cmd_serve.cpp)
 void add_eval_commands(CLI::App& app);    // eval (cmd_eval.cpp)
 void add_report_commands(CLI::App& app);  // report, report merge (cmd_report.cpp)
 void add_kb_build_command(CLI::App& kb);  // kb build (cmd_kb_build.cpp)
+void add_perception_commands(CLI::App& app);  // perception dataset, coco (cmd_perception.cpp)
 
 // Subcommands of `cogddn house` that live in their own files.
 void add_house_gen_commands(CLI::App& house);     // gen, stats      (cmd_house_gen.cpp)

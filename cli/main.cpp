@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   cogddn::cli::add_serve_commands(app);
   cogddn::cli::add_eval_commands(app);
   cogddn::cli::add_report_commands(app);
+  cogddn::cli::add_perception_commands(app);
   if (const std::string unknown = first_unknown(app, argc, argv); !unknown.empty()) {
     std::fprintf(stderr, "cogddn: unknown %s \"%s\"; the commands are %s (cogddn --help)\n",
                  unknown[0] == '-' ? "option" : "command", unknown.c_str(),

@@ -1,0 +1,107 @@
+// cogddn perception dataset | coco: labelled frames of the seen houses for training the
+// learned detector, and their export to COCO JSON.
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+#include <tuple>
+
+#include "cli/commands.h"
+#include "sim/perception_data/dataset.h"
+
+namespace cogddn::cli {
+
+namespace {
+
+struct DatasetOptions {
+  std::string scenes = "gen:0-199";
+  int frames = 1000;
+  uint64_t seed = 0;
+  int size = 192;
+  int frames_per_walk = 20;
+  bool primitives = false;
+  bool hidden_objects = true;
+  std::string out;
+};
+
+struct CocoOptions {
+  std::string dataset;
+  std::string split;
+  std::string out;
+};
+
+// "gen:A-B" as a seed range; throws naming the flag.
+std::pair<uint64_t, uint64_t> parse_range(const std::string& text) {
+  unsigned long long a = 0, b = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "gen:%llu-%llu%c", &a, &b, &tail) != 2)
+    throw CommandError{"--scenes: expected a generator range gen:FIRST-LAST, got \"" + text + "\""};
+  return {a, b};
+}
+
+void run_dataset(const DatasetOptions& o) {
+  sim::DatasetSpec spec;
+  std::tie(spec.first_seed, spec.last_seed) = parse_range(o.scenes);
+  spec.frames = o.frames;
+  spec.seed = o.seed;
+  spec.image_px = o.size;
+  spec.frames_per_walk = o.frames_per_walk;
+  spec.mesh_models = !o.primitives;
+  spec.hidden_objects = o.hidden_objects;
+  spec.out_dir = o.out;
+  const bool tty = isatty(fileno(stderr));
+  auto report = sim::write_perception_dataset(spec, [&](int n) {
+    if (tty && (n % 50 == 0 || n == spec.frames))
+      std::fprintf(stderr, "\r  frames %d/%d", n, spec.frames);
+  });
+  if (tty) std::fprintf(stderr, "\n");
+  if (!report) throw CommandError{report.error().message()};
+  std::printf("%d frames (%d train, %d val, %d test), %ld labelled objects, in %s, %.1f s\n",
+              report->frames, report->frames_per_split["train"], report->frames_per_split["val"],
+              report->frames_per_split["test"], report->objects, o.out.c_str(), report->wall_s);
+}
+
+void run_coco(const CocoOptions& o) {
+  if (auto ok = sim::export_coco(o.dataset, o.split, o.out); !ok)
+    throw CommandError{ok.error().message()};
+  std::printf("%s: COCO JSON of %s\n", o.out.c_str(),
+              o.split.empty() ? "every frame" : o.split.c_str());
+}
+
+}  // namespace
+
+void add_perception_commands(CLI::App& app) {
+  CLI::App* p = app.add_subcommand("perception", "Training data for the learned detector");
+  p->require_subcommand(1);
+
+  auto d = std::make_shared<DatasetOptions>();
+  CLI::App* ds = p->add_subcommand(
+      "dataset", "Render labelled frames of seen houses (PNG + JSON lines, docs/perception.md)");
+  ds->add_option("--scenes", d->scenes, "Seen houses, a generator range gen:FIRST-LAST")
+      ->capture_default_str();
+  ds->add_option("--frames", d->frames, "Frames to render")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  ds->add_option("--seed", d->seed, "Seed of the split, the walks and the poses");
+  ds->add_option("--size", d->size, "Frame width and height in pixels")
+      ->check(CLI::Range(32, 1024))
+      ->capture_default_str();
+  ds->add_option("--frames-per-walk", d->frames_per_walk, "Frames per walk through a house")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  ds->add_flag("--primitives", d->primitives,
+               "Draw objects as primitives (skip the furniture meshes)");
+  add_hidden_objects_option(ds, d->hidden_objects);
+  ds->add_option("-o,--out", d->out, "Output folder (must not hold a dataset)")->required();
+  ds->callback([d] { run_dataset(*d); });
+
+  auto c = std::make_shared<CocoOptions>();
+  CLI::App* co = p->add_subcommand("coco", "Export a dataset's labels as COCO JSON");
+  co->add_option("dataset", c->dataset, "The dataset folder")->required();
+  co->add_option("--split", c->split, "train, val or test (default every frame)")
+      ->check(CLI::IsMember({"train", "val", "test"}));
+  co->add_option("-o,--out", c->out, "The COCO JSON file to write")->required();
+  co->callback([c] { run_coco(*c); });
+}
+
+}  // namespace cogddn::cli

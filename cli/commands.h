@@ -6,13 +6,13 @@
 namespace cogddn::cli {
 
 void add_house_commands(CLI::App& app);
-void add_match_commands(CLI::App& app);   // match, match eval (cmd_match.cpp)
-void add_kb_commands(CLI::App& app);      // kb list, show, export (cmd_kb.cpp)
-void add_run_commands(CLI::App& app);     // run (cmd_run.cpp)
-void add_serve_commands(CLI::App& app);   // serve (cmd_serve.cpp)
-void add_eval_commands(CLI::App& app);    // eval (cmd_eval.cpp)
-void add_report_commands(CLI::App& app);  // report, report merge (cmd_report.cpp)
-void add_kb_build_command(CLI::App& kb);  // kb build (cmd_kb_build.cpp)
+void add_match_commands(CLI::App& app);       // match, match eval (cmd_match.cpp)
+void add_kb_commands(CLI::App& app);          // kb list, show, export (cmd_kb.cpp)
+void add_run_commands(CLI::App& app);         // run (cmd_run.cpp)
+void add_serve_commands(CLI::App& app);       // serve (cmd_serve.cpp)
+void add_eval_commands(CLI::App& app);        // eval (cmd_eval.cpp)
+void add_report_commands(CLI::App& app);      // report, report merge (cmd_report.cpp)
+void add_kb_build_command(CLI::App& kb);      // kb build (cmd_kb_build.cpp)
 void add_perception_commands(CLI::App& app);  // perception dataset, coco (cmd_perception.cpp)
 
 // Subcommands of `cogddn house` that live in their own files.

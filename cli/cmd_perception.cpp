@@ -2,12 +2,16 @@
 // learned detector, and their export to COCO JSON.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <tuple>
 
 #include "cli/commands.h"
+#include "core/common/file_write.h"
 #include "sim/perception_data/dataset.h"
+#include "sim/perception_data/perception_eval.h"
 
 namespace cogddn::cli {
 
@@ -21,6 +25,18 @@ struct DatasetOptions {
   int frames_per_walk = 20;
   bool primitives = false;
   bool hidden_objects = true;
+  std::string out;
+};
+
+struct EvalOptions {
+  std::string scenes = "gen:100000-100019";
+  int frames = 400;
+  uint64_t seed = 0;
+  int size = 192;
+  bool primitives = false;
+  bool hidden_objects = true;
+  std::string modes = "noisy,oracle";
+  int min_pixels = 50;
   std::string out;
 };
 
@@ -61,6 +77,39 @@ void run_dataset(const DatasetOptions& o) {
               report->frames_per_split["test"], report->objects, o.out.c_str(), report->wall_s);
 }
 
+void run_eval(const EvalOptions& o) {
+  sim::PerceptionEvalSpec spec;
+  std::tie(spec.frames.first_seed, spec.frames.last_seed) = parse_range(o.scenes);
+  spec.frames.frames = o.frames;
+  spec.frames.seed = o.seed;
+  spec.frames.image_px = o.size;
+  spec.frames.mesh_models = !o.primitives;
+  spec.frames.hidden_objects = o.hidden_objects;
+  spec.min_pixels = o.min_pixels;
+  for (size_t pos = 0; pos <= o.modes.size();) {
+    const size_t comma = std::min(o.modes.find(',', pos), o.modes.size());
+    const std::string name = o.modes.substr(pos, comma - pos);
+    auto mode = core::parse_perception_mode(name);
+    if (!mode) throw CommandError{"--modes: " + mode.error().what};
+    core::PerceptionSpec p;
+    p.mode = *mode;
+    spec.modes.push_back({name, p});
+    pos = comma + 1;
+  }
+  auto figures = sim::evaluate_perception(spec);
+  if (!figures) throw CommandError{figures.error().message()};
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw CommandError{o.out + ": cannot create: " + ec.message()};
+  for (const auto& [file, text] :
+       {std::pair<std::string, std::string>{"perception_eval.json", figures->dump(1) + "\n"},
+        {"perception_eval.md", sim::perception_eval_markdown(*figures)}})
+    if (auto ok = core::write_file_atomic(o.out + "/" + file, text); !ok)
+      throw CommandError{ok.error().message()};
+  std::fputs(sim::perception_eval_markdown(*figures).c_str(), stdout);
+  std::printf("\n%s/perception_eval.{json,md}\n", o.out.c_str());
+}
+
 void run_coco(const CocoOptions& o) {
   if (auto ok = sim::export_coco(o.dataset, o.split, o.out); !ok)
     throw CommandError{ok.error().message()};
@@ -94,6 +143,29 @@ void add_perception_commands(CLI::App& app) {
   add_hidden_objects_option(ds, d->hidden_objects);
   ds->add_option("-o,--out", d->out, "Output folder (must not hold a dataset)")->required();
   ds->callback([d] { run_dataset(*d); });
+
+  auto e = std::make_shared<EvalOptions>();
+  CLI::App* ev = p->add_subcommand(
+      "eval", "Measure perception modes against the labels of frames of (unseen) houses");
+  ev->add_option("--scenes", e->scenes, "Houses, a generator range gen:FIRST-LAST")
+      ->capture_default_str();
+  ev->add_option("--frames", e->frames, "Frames to render")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  ev->add_option("--seed", e->seed, "Seed of the walks and of noisy perception");
+  ev->add_option("--size", e->size, "Frame width and height in pixels")
+      ->check(CLI::Range(32, 1024))
+      ->capture_default_str();
+  ev->add_option("--modes", e->modes, "Perception modes, comma-separated (noisy, oracle)")
+      ->capture_default_str();
+  ev->add_option("--min-pixels", e->min_pixels, "Smaller objects are ignored")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  ev->add_flag("--primitives", e->primitives,
+               "Draw objects as primitives (skip the furniture meshes)");
+  add_hidden_objects_option(ev, e->hidden_objects);
+  ev->add_option("-o,--out", e->out, "Folder for perception_eval.json and .md")->required();
+  ev->callback([e] { run_eval(*e); });
 
   auto c = std::make_shared<CocoOptions>();
   CLI::App* co = p->add_subcommand("coco", "Export a dataset's labels as COCO JSON");

@@ -78,14 +78,7 @@ std::map<uint64_t, std::string> split_houses(const DatasetSpec& spec) {
   return out;
 }
 
-core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
-                                                     const DatasetProgress& progress) {
-  if (auto ok = validate(spec); !ok) return ok.error();
-  const auto t0 = core::SteadyClock::now();
-  std::error_code ec;
-  for (const char* split : kSplits) fs::create_directories(spec.out_dir + "/images/" + split, ec);
-  if (ec) return core::Error{spec.out_dir, "cannot create the image folders: " + ec.message()};
-
+core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit) {
   RunFactorySpec fspec;
   fspec.mesh_models = spec.mesh_models;
   fspec.camera.width = fspec.camera.height = spec.image_px;
@@ -94,7 +87,6 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
   if (!factory) return factory.error();
 
   // Walks drawn first, then run house by house: one renderer per house.
-  const std::map<uint64_t, std::string> splits = split_houses(spec);
   core::Rng draw(core::derive_seed(spec.seed, core::hash_string("dataset walks")));
   std::vector<Walk> walks;
   for (int left = spec.frames, k = 0; left > 0; ++k) {
@@ -104,11 +96,6 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
   }
   std::stable_sort(walks.begin(), walks.end(),
                    [](const Walk& a, const Walk& b) { return a.house < b.house; });
-
-  const std::string labels_path = spec.out_dir + "/labels.jsonl";
-  std::ofstream labels(labels_path, std::ios::binary | std::ios::trunc);
-  if (!labels) return core::Error{labels_path, "cannot write"};
-  DatasetReport report;
   StartPoseSpec starts;
   starts.horizons_deg = {-30, 0, 30, 60};
   for (size_t w = 0; w < walks.size();) {
@@ -131,7 +118,36 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
         plan = world->oracle->expert_plan(start->front(), {present[rng.below(present.size())]});
       std::reverse(plan.begin(), plan.end());  // popped from the back
       for (int f = 0; f < walks[w].frames; ++f) {
-        const core::Observation obs = (*env)->observe();
+        if (auto ok = visit((*env)->observe(), house, ref); !ok) return ok;
+        core::Action next = random_action(rng);
+        if (!plan.empty()) {
+          next = plan.back();
+          plan.pop_back();
+        }
+        // A walk that runs into something turns away instead of standing still.
+        if (!(*env)->act(next).success)
+          (*env)->act(rng.chance(0.5) ? core::Action::RotateLeft : core::Action::RotateRight);
+      }
+    }
+  }
+  return core::Ok{};
+}
+
+core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
+                                                     const DatasetProgress& progress) {
+  if (auto ok = validate(spec); !ok) return ok.error();
+  const auto t0 = core::SteadyClock::now();
+  std::error_code ec;
+  for (const char* split : kSplits) fs::create_directories(spec.out_dir + "/images/" + split, ec);
+  if (ec) return core::Error{spec.out_dir, "cannot create the image folders: " + ec.message()};
+  const std::map<uint64_t, std::string> splits = split_houses(spec);
+  const std::string labels_path = spec.out_dir + "/labels.jsonl";
+  std::ofstream labels(labels_path, std::ios::binary | std::ios::trunc);
+  if (!labels) return core::Error{labels_path, "cannot write"};
+  DatasetReport report;
+  auto walked = walk_frames(
+      spec,
+      [&](const core::Observation& obs, uint64_t house, const std::string& ref) -> core::Status {
         const std::string split = splits.at(house);
         char name[64];
         std::snprintf(name, sizeof name, "images/%s/%06d.png", split.c_str(), report.frames);
@@ -150,17 +166,9 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
         ++report.frames_per_split[split];
         ++report.frames;
         if (progress) progress(report.frames);
-        core::Action next = random_action(rng);
-        if (!plan.empty()) {
-          next = plan.back();
-          plan.pop_back();
-        }
-        // A walk that runs into something turns away instead of standing still.
-        if (!(*env)->act(next).success)
-          (*env)->act(rng.chance(0.5) ? core::Action::RotateLeft : core::Action::RotateRight);
-      }
-    }
-  }
+        return core::Ok{};
+      });
+  if (!walked) return walked.error();
   labels.close();
   if (!labels) return core::Error{labels_path, "write failed"};
 
@@ -181,7 +189,7 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
       {"objects", report.objects},
       {"frames_per_split", report.frames_per_split},
       {"image_px", spec.image_px},
-      {"fov_deg", fspec.camera.fov_deg},
+      {"fov_deg", CameraSpec{}.fov_deg},
       {"meshes", spec.mesh_models},
       {"category_table_sha256", core::sha256_hex(table_text)},
       {"free_floor_bins", kFreeFloorBins},

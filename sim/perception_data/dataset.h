@@ -16,6 +16,7 @@
 
 #include "core/common/json_view.h"
 #include "core/common/result.h"
+#include "core/env/frame.h"
 
 namespace cogddn::sim {
 
@@ -46,6 +47,12 @@ using DatasetProgress = std::function<void(int written)>;
 // empty range, an out_dir that already holds a dataset) or the house that failed to load.
 core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
                                                      const DatasetProgress& progress = {});
+
+// Renders the frames of the spec's walks in order (spec.out_dir is not used) and hands each
+// to `visit` with the house's seed and reference; stops at the first error.
+using FrameVisitor = std::function<core::Status(const core::Observation& obs, uint64_t house_seed,
+                                                const std::string& house_ref)>;
+core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit);
 
 // The split a house of the range falls in: "train", "val" or "test" (70/10/20 by house, a
 // permutation drawn from the seed).

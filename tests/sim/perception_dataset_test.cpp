@@ -12,6 +12,7 @@
 #include "sim/house/instance_ids.h"
 #include "sim/perception_data/dataset.h"
 #include "sim/perception_data/frame_labels.h"
+#include "sim/perception_data/perception_eval.h"
 #include "sim/render/osmesa_context.h"
 #include "sim/render/renderer.h"
 #include "tests/sim/box_meshes.h"
@@ -176,6 +177,47 @@ TEST(PerceptionDataset, UnseenHousesAreRefused) {
   EXPECT_NE(r.error().message().find("overlaps the unseen scene split"), std::string::npos)
       << r.error().message();
   EXPECT_FALSE(fs::exists(spec.out_dir));
+}
+
+TEST(PerceptionEval, OracleScoresPerfectlyAndNoisyLosesWhatItsErrorModelDrops) {
+  PerceptionEvalSpec spec;
+  spec.frames = small_spec("");
+  spec.frames.first_seed = 100000;
+  spec.frames.last_seed = 100009;
+  spec.frames.frames = 60;
+  spec.frames.image_px = 128;
+  core::PerceptionSpec oracle, noisy;
+  oracle.mode = core::PerceptionSpec::Mode::Oracle;
+  noisy.far_miss_probability = 0.5;  // more misses than the default, so they show in 60 frames
+  noisy.confusion_probability = 0.2;
+  spec.modes = {{"oracle", oracle}, {"noisy", noisy}};
+  auto figures = evaluate_perception(spec);
+  ASSERT_TRUE(figures.ok()) << figures.error().message();
+  const core::Json& f = *figures;
+  EXPECT_EQ(f["frames"], 60);
+  const core::Json& o = f["modes"]["oracle"];
+  EXPECT_GT(o["categories"].get<long>(), 3);
+  EXPECT_DOUBLE_EQ(o["mean_ap50"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(f["mean_ap50"].get<double>(), 1.0) << "the first mode's figure on top";
+  EXPECT_DOUBLE_EQ(o["false_positives_per_frame"].get<double>(), 0);
+  for (const core::Json& b : o["recall_by_distance_m"])
+    if (b["objects"].get<long>() > 0) {
+      EXPECT_DOUBLE_EQ(b["recall"].get<double>(), 1.0);
+    }
+  for (const core::Json& b : o["center_error_by_distance_m"])
+    EXPECT_DOUBLE_EQ(b["median_m"].get<double>(), 0);
+  const core::Json& n = f["modes"]["noisy"];
+  EXPECT_LT(n["mean_ap50"].get<double>(), 0.98);
+  EXPECT_GT(n["false_positives_per_frame"].get<double>(), 0) << "confusions are false positives";
+  const core::Json& far = n["recall_by_distance_m"][3];  // 4 m and more
+  ASSERT_GT(far["objects"].get<long>(), 0);
+  EXPECT_LT(far["recall"].get<double>(), 0.8);
+  EXPECT_GT(n["center_error_by_distance_m"][1]["median_m"].get<double>(), 0);
+  const std::string md = perception_eval_markdown(f);
+  EXPECT_NE(md.find("| oracle | 100.0 |"), std::string::npos) << md;
+  auto again = evaluate_perception(spec);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->dump(), f.dump()) << "deterministic";
 }
 
 }  // namespace

@@ -1,0 +1,37 @@
+// `cogddn perception eval`: how well a perception mode detects, measured against the labels
+// of frames it did not train on (unseen houses by default). Per mode: AP at 2D IoU 0.5 per
+// category and their mean (objects of `min_pixels` or more count; smaller ones are ignored:
+// neither a miss nor, when matched, a false positive), recall by visible pixels and by
+// distance, false positives per frame, the 3D centre error of the true positives by
+// distance, and the free-space error by distance. Modes without scores (oracle, noisy) rank
+// their detections by visible pixels.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/common/json_view.h"
+#include "core/common/result.h"
+#include "core/perception/perception_spec.h"
+#include "sim/perception_data/dataset.h"
+
+namespace cogddn::sim {
+
+struct PerceptionEvalSpec {
+  DatasetSpec frames;  // the houses and walks; out_dir unused
+  std::vector<std::pair<std::string, core::PerceptionSpec>> modes;  // name, spec
+  int min_pixels = 50;
+};
+
+// {"frames", "houses", "min_pixels", "mean_ap50" (the first mode's), "modes": {name: {
+//  "mean_ap50", "ap50": {category: ap}, "recall_by_pixels": [{"from", "to", "objects",
+//  "recall"}], "recall_by_distance_m": [...], "false_positives_per_frame",
+//  "center_error_by_distance_m": [{"from", "to", "matches", "median_m", "median_relative"}],
+//  "free_space_error_by_distance_m": [{"from", "to", "bins", "median_m"}]}}}
+core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec);
+
+// The figures as Markdown tables (perception_eval.md).
+std::string perception_eval_markdown(const core::Json& figures);
+
+}  // namespace cogddn::sim

@@ -14,14 +14,14 @@ StepRecord RandomAgent::decide(const Observation& obs) {
   StepRecord rec = record_of(obs);
   rec.process = StepProcess::Baseline;
   rec.memory_mode = "none";
-  rec.modality = "none";
+  // Perception runs only at Done: the random walk itself looks at nothing.
+  rec.modality = perception_.spec().mode == PerceptionSpec::Mode::Oracle
+                     ? "exact detections at Done"
+                     : "detections at Done";
   const Action a = kAllActions[rng_.below(kAllActions.size())];
   rec.action = a;
   if (a == Action::Done && obs.frame) {
-    // Perception runs only here: the random walk itself looks at nothing.
     rec.detections = perception_.detect(obs, derive_seed(seed_, uint64_t(obs.step)));
-    rec.modality =
-        perception_.spec().mode == PerceptionSpec::Mode::Oracle ? "exact detections" : "detections";
     if (!rec.detections.empty())
       rec.selected_box = rec.detections[rng_.below(rec.detections.size())].box;
   }

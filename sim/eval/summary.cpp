@@ -26,7 +26,7 @@ std::string common_value(const std::vector<core::EpisodeResult>& results,
 }
 
 std::string default_modality(const core::AgentConfig& a) {
-  if (a.agent == "random") return "none";
+  if (a.agent == "random") return "detections at Done";
   if (a.agent == "oracle") return "privileged (house and object positions)";
   return a.reasoner == "builtin" ? "depth + detections" : "RGB-D + detections";
 }

@@ -17,7 +17,7 @@ main_packages=(
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libimgui-dev libglfw3-dev
-  xvfb xauth xdotool chromium nodejs clang-format-14
+  xvfb xauth xdotool chromium nodejs clang-format-14 python3-venv python3-wheel
 )
 
 only_main=0

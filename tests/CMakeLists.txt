@@ -56,6 +56,18 @@ if(TARGET cogddn_studio_lib)
   set_tests_properties(studio.headless_screenshot studio.mouse PROPERTIES TIMEOUT 900)
 endif()
 
+# The Python client (clients/python) against a real server, with Debian's python3 (the one
+# that sees python3-wheel for the README's offline install).
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME python.client
+           COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_client.py -v)
+  set_tests_properties(python.client PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;COGDDN_EXE=$<TARGET_FILE:cogddn>")
+  add_test(NAME python.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.sh)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHON=${DEBIAN_PYTHON3}")
+endif()
+
 # The HTTP API through a real client against a server started in the test, and the browser
 # studio through Debian's chromium driven by playwright-core (tests/web/package.json, which
 # scripts/setup.sh installs).

@@ -338,6 +338,34 @@ Answer get_picture(ServerContext& ctx, const Call& call, Picture picture) {
   return Reply::png(core::encode_png(detections_overlay(*frame, *rec)));
 }
 
+// The frame's pixels as they are, for clients that want arrays, not images: RGB as
+// height x width x 3 bytes, depth as height x width little-endian float32 metres (+inf where
+// nothing is hit). The shape is in X-Height, X-Width, X-Channels, the type in X-Dtype.
+Answer get_raw_frame(ServerContext& ctx, const Call& call, bool depth) {
+  auto run = find_run(ctx, call.param(0));
+  if (!run) return run.error();
+  auto n = step_index(**run, call.param(1));
+  if (!n) return n.error();
+  const auto frame = (*run)->session().frame(*n);
+  if (!frame)
+    return not_found("run " + call.param(0) + ": step " + call.param(1) + " has no frame");
+  std::string body;
+  if (depth) {
+    static_assert(sizeof(float) == 4);
+    body.assign(reinterpret_cast<const char*>(frame->depth_m.data()),
+                frame->depth_m.size() * sizeof(float));
+  } else {
+    body.assign(frame->rgb.begin(), frame->rgb.end());
+  }
+  Reply r = Reply::bytes(std::move(body), "application/octet-stream");
+  r.with_header("X-Width", std::to_string(frame->width))
+      .with_header("X-Height", std::to_string(frame->height))
+      .with_header("X-Channels", depth ? "1" : "3")
+      .with_header("X-Dtype", depth ? "float32" : "uint8")
+      .with_header("Cache-Control", "no-store");
+  return r;
+}
+
 }  // namespace
 
 void add_run_routes(Router& r, ServerContext& ctx) {
@@ -362,6 +390,10 @@ void add_run_routes(Router& r, ServerContext& ctx) {
     r.add("GET", std::string("/v1/runs/{id}/steps/{n}/") + file,
           [c, p](const Call& call) { return get_picture(*c, call, p); });
   }
+  r.add("GET", "/v1/runs/{id}/steps/{n}/rgb.raw",
+        [c](const Call& call) { return get_raw_frame(*c, call, false); });
+  r.add("GET", "/v1/runs/{id}/steps/{n}/depth.raw",
+        [c](const Call& call) { return get_raw_frame(*c, call, true); });
 }
 
 }  // namespace cogddn::web

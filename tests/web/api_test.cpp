@@ -95,7 +95,7 @@ TEST(Server, TheOpenApiDocumentDescribesEveryRouteAndNoOther) {
         EXPECT_TRUE(m.value().contains("responses")) << p.key() << " " << m.key();
       }
   EXPECT_EQ(routes, documented);
-  EXPECT_GE(routes.size(), 28u);
+  EXPECT_GE(routes.size(), 30u);
   // Every schema reference resolves.
   std::function<void(const core::Json&)> check_refs = [&](const core::Json& j) {
     if (j.is_object()) {

@@ -5,6 +5,7 @@ a client method.
 
     COGDDN_EXE=build/cli/cogddn PYTHONPATH=clients/python python3 -m unittest tests/python/test_client.py
 """
+import json
 import os
 import re
 import shutil
@@ -49,6 +50,8 @@ class Server:
             self.proc.wait(20)
         except subprocess.TimeoutExpired:
             self.proc.kill()
+            self.proc.wait()
+        self.proc.stdout.close()
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
@@ -170,6 +173,43 @@ class ClientTest(unittest.TestCase):
             cogddn.Client("http://127.0.0.1:9", timeout=5).health()
         self.assertEqual(down.exception.status, 0)
         self.assertEqual(self.client.health()["status"], "ok")
+
+    def test_a_python_agent_is_scored_like_cogddn_eval(self):
+        work = tempfile.mkdtemp(prefix="cogddn-score-")
+        try:
+            episodes = os.path.join(work, "episodes.json")
+            builtin = os.path.join(work, "builtin")
+            subprocess.run([EXE, "eval", "--cells", "unseen-unseen", "--episodes", "2",
+                            "--max-steps", "8", "--primitives", "--quiet", "--episodes-out",
+                            episodes, "--out", builtin], check=True, stdout=subprocess.DEVNULL)
+            turns = {"n": 0}
+
+            def agent(obs, info):  # turn three times, then select the middle of the view
+                turns["n"] += 1
+                if turns["n"] % 4:
+                    return "RotateRight"
+                w, h = obs["rgb"].width, obs["rgb"].height
+                return ("Done", [w // 4, h // 4, 3 * w // 4, 3 * h // 4])
+
+            out = os.path.join(work, "mine")
+            summary = cogddn.score(self.client, agent, episodes, out, label="Turn and guess",
+                                   cogddn=EXE)
+            self.assertEqual(summary["label"], "Turn and guess")
+            self.assertEqual(summary["episodes"], 2)
+            self.assertEqual(summary["cells"]["unseen-unseen"]["episodes"], 2)
+            self.assertTrue(summary["complete"])
+            def lines(folder):
+                with open(os.path.join(folder, "results.jsonl")) as f:
+                    return [json.loads(line) for line in f]
+            mine, theirs = lines(out), lines(builtin)
+            self.assertEqual(len(mine), 2)
+            self.assertEqual(set(mine[0]), set(theirs[0]), "the same results.jsonl fields")
+            for m, t in zip(mine, theirs):
+                self.assertEqual(m["episode"], t["episode"], "the same episodes")
+                self.assertEqual(m["steps"], 4)
+                self.assertTrue(m["called_done"])
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
 
     def test_every_operation_has_a_client_method(self):
         operations = set()

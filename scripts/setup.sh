@@ -13,11 +13,13 @@ main_packages=(
   libzip-dev zlib1g-dev libcli11-dev libspdlog-dev libfmt-dev
 )
 # The desktop studio, the test suite (GoogleTest, Google Benchmark, the browser test, the
-# studio's screenshot test and its mouse test, which xdotool drives) and the formatting check.
+# studio's screenshot test and its mouse test, which xdotool drives; the Python client's
+# offline install; a single-node Slurm for the sharded-evaluation test) and the formatting check.
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libimgui-dev libglfw3-dev
   xvfb xauth xdotool chromium nodejs clang-format-14 python3-venv python3-wheel
+  slurm-wlm munge
 )
 
 only_main=0

@@ -68,6 +68,11 @@ if(DEBIAN_PYTHON3)
   set_tests_properties(python.install PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHON=${DEBIAN_PYTHON3}")
 endif()
 
+# A sharded evaluation on a real single-node Slurm started by the test (tests/slurm).
+add_test(NAME slurm.eval COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_eval_test.sh)
+set_tests_properties(slurm.eval PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "COGDDN_EXE=$<TARGET_FILE:cogddn>")
+
 # The HTTP API through a real client against a server started in the test, and the browser
 # studio through Debian's chromium driven by playwright-core (tests/web/package.json, which
 # scripts/setup.sh installs).

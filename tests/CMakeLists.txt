@@ -84,6 +84,10 @@ if(NODE_EXECUTABLE)
            COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_studio.mjs
                    --cogddn $<TARGET_FILE:cogddn> --artifacts ${CMAKE_BINARY_DIR}/test-artifacts/browser)
   set_tests_properties(web.browser_studio PROPERTIES TIMEOUT 600)
+  # The API description is a valid OpenAPI 3.1 document (swagger-parser, tests/web/package.json).
+  add_test(NAME web.openapi_valid
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/openapi_check.mjs
+                   ${PROJECT_SOURCE_DIR}/web/api/openapi.json)
 endif()
 
 # Crash safety, load and security (tests/reliability): the real cogddn killed mid-work, many

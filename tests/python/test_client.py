@@ -221,6 +221,9 @@ class ClientTest(unittest.TestCase):
                               for name in dir(cogddn.Client) if not name.startswith("_"))
         missing = sorted(op for op in operations if not re.search(r"\b%s\b" % op, documented))
         self.assertEqual(missing, [], "operations without a client method")
+        # ... and every operation a method names (camelCase ids in the docstrings) is in it.
+        claimed = set(re.findall(r"\b[a-z]+[A-Z]\w*\b", documented)) | {"health", "openapi"}
+        self.assertEqual(sorted(claimed - operations), [], "client methods naming unknown operations")
         self.assertGreaterEqual(len(operations), 30)
 
 

@@ -35,6 +35,7 @@ class Env(_Base):
         self.config = config
         self.depth = depth
         self.run_id = None
+        self.start = None  # a start pose {"x", "z", "yaw_deg", "horizon_deg"}; None: the house's
         self._step = 0
 
     def _observe(self, n):
@@ -48,7 +49,8 @@ class Env(_Base):
         self.close()
         house = self.house if self.house is not None else {"seed": seed or 0}
         created = self.client.create_run(self.demand, house=house, seed=seed, goals=self.goals,
-                                         max_steps=self.max_steps, config=self.config)
+                                         start=self.start, max_steps=self.max_steps,
+                                         config=self.config)
         self.run_id = created["id"]
         status = self.client.get_run(self.run_id)
         self._step = status["steps"]

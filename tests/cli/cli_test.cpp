@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "tests/reliability/child_process.h"
+#include "tests/child_process.h"
 
 namespace cogddn {
 namespace {

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/child_process.h"
+
 namespace cogddn {
 namespace {
 
@@ -20,13 +22,6 @@ const std::string kRoot = COGDDN_SOURCE_DIR;
 const std::vector<std::string> kCells = {"seen-seen", "seen-unseen", "unseen-seen",
                                          "unseen-unseen"};
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string pct(double fraction) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", 100 * fraction);
@@ -35,7 +30,7 @@ std::string pct(double fraction) {
 
 // The README's generated section, between its markers.
 std::string readme_section() {
-  const std::string readme = read_text(kRoot + "/README.md");
+  const std::string readme = test::read_file_text(kRoot + "/README.md");
   const std::string begin = "<!-- paper-table:begin -->\n", end = "<!-- paper-table:end -->";
   const size_t a = readme.find(begin), b = readme.find(end);
   if (a == std::string::npos || b == std::string::npos || b < a) return "";
@@ -82,13 +77,13 @@ void expect_row(const std::string& section, const Json& row, size_t first_number
 TEST(ReadmeResults, TheSectionIsTheGeneratedTable) {
   const std::string section = readme_section();
   ASSERT_FALSE(section.empty()) << "README.md lacks the paper-table markers";
-  EXPECT_EQ(section, read_text(kRoot + "/results/table.md"))
+  EXPECT_EQ(section, test::read_file_text(kRoot + "/results/table.md"))
       << "README.md's results section differs from results/table.md: run scripts/paper_table.sh";
 }
 
 TEST(ReadmeResults, EveryNumberIsTheCommittedSummarys) {
   const std::string section = readme_section();
-  const std::string text = read_text(kRoot + "/results/summary.json");
+  const std::string text = test::read_file_text(kRoot + "/results/summary.json");
   ASSERT_FALSE(text.empty()) << "no results/summary.json";
   const Json summary = Json::parse(text);
   // The main table comes first; the ablations repeat the CogDDN label in their own table.

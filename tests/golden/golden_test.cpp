@@ -9,7 +9,7 @@
 #include "core/loop/step_record.h"
 #include "core/session/session.h"
 #include "sim/env/run_factory.h"
-#include "tests/reliability/child_process.h"
+#include "tests/child_process.h"
 
 namespace cogddn {
 namespace {

@@ -14,7 +14,7 @@
 #include "core/common/json_view.h"
 #include "core/kb/entry_json.h"
 #include "core/kb/store.h"
-#include "tests/reliability/child_process.h"
+#include "tests/child_process.h"
 #include "tests/web/web_test_support.h"
 
 namespace cogddn::test {

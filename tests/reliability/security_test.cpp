@@ -18,9 +18,9 @@
 
 #include "sim/house/house_ref.h"
 #include "sim/house/procthor_io.h"
+#include "tests/child_process.h"
 #include "tests/core/openai_server_shapes.h"
 #include "tests/core/openai_test_support.h"
-#include "tests/reliability/child_process.h"
 #include "tests/web/web_test_support.h"
 
 namespace cogddn::test {

@@ -14,7 +14,7 @@
 
 #include "core/kb/store.h"
 #include "core/session/run_writer.h"
-#include "tests/reliability/child_process.h"
+#include "tests/child_process.h"
 #include "tests/web/web_test_support.h"
 
 namespace cogddn::test {

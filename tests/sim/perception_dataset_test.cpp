@@ -15,6 +15,7 @@
 #include "sim/perception_data/perception_eval.h"
 #include "sim/render/osmesa_context.h"
 #include "sim/render/renderer.h"
+#include "tests/child_process.h"
 #include "tests/sim/box_meshes.h"
 #include "tests/sim/tiny_houses.h"
 
@@ -90,13 +91,6 @@ TEST(PerceptionLabels, ABoxInViewAHalfHiddenOneAndAShutInApple) {
   EXPECT_LT(l.free_floor_m[size_t(kFreeFloorBins / 2)], 2.5);
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 DatasetSpec small_spec(const std::string& dir) {
   DatasetSpec spec;
   spec.first_seed = 0;
@@ -120,8 +114,8 @@ TEST(PerceptionDataset, TheSameSeedWritesTheSameFramesSplitByHouse) {
   auto two = write_perception_dataset(small_spec(b));
   ASSERT_TRUE(two.ok()) << two.error().message();
   EXPECT_EQ(one->frames, 24);
-  EXPECT_EQ(read_text(a + "/labels.jsonl"), read_text(b + "/labels.jsonl"));
-  EXPECT_FALSE(read_text(a + "/labels.jsonl").empty());
+  EXPECT_EQ(test::read_file_text(a + "/labels.jsonl"), test::read_file_text(b + "/labels.jsonl"));
+  EXPECT_FALSE(test::read_file_text(a + "/labels.jsonl").empty());
 
   // 70/10/20 by house: each house in one split, every frame's image in its split's folder.
   const auto splits = split_houses(small_spec(a));
@@ -130,7 +124,7 @@ TEST(PerceptionDataset, TheSameSeedWritesTheSameFramesSplitByHouse) {
   EXPECT_EQ(houses["train"], 7);
   EXPECT_EQ(houses["val"], 1);
   EXPECT_EQ(houses["test"], 2);
-  std::istringstream lines(read_text(a + "/labels.jsonl"));
+  std::istringstream lines(test::read_file_text(a + "/labels.jsonl"));
   long objects = 0;
   for (std::string line; std::getline(lines, line);) {
     const core::Json f = core::Json::parse(line);
@@ -139,8 +133,8 @@ TEST(PerceptionDataset, TheSameSeedWritesTheSameFramesSplitByHouse) {
     EXPECT_EQ(f["image"].get<std::string>().rfind("images/" + f["split"].get<std::string>(), 0),
               0u);
     EXPECT_TRUE(fs::exists(a + "/" + f["image"].get<std::string>()));
-    EXPECT_EQ(read_text(a + "/" + f["image"].get<std::string>()),
-              read_text(b + "/" + f["image"].get<std::string>()));
+    EXPECT_EQ(test::read_file_text(a + "/" + f["image"].get<std::string>()),
+              test::read_file_text(b + "/" + f["image"].get<std::string>()));
     objects += long(f["objects"].size());
   }
   EXPECT_EQ(objects, one->objects);
@@ -148,7 +142,7 @@ TEST(PerceptionDataset, TheSameSeedWritesTheSameFramesSplitByHouse) {
 
   // COCO: one annotation per label, the table's categories.
   ASSERT_TRUE(export_coco(a, "", a + "/coco.json"));
-  const core::Json coco = core::Json::parse(read_text(a + "/coco.json"));
+  const core::Json coco = core::Json::parse(test::read_file_text(a + "/coco.json"));
   EXPECT_EQ(coco["images"].size(), 24u);
   EXPECT_EQ(long(coco["annotations"].size()), objects);
   EXPECT_EQ(coco["categories"].size(), core::CategoryTable::builtin().all().size());
@@ -157,7 +151,7 @@ TEST(PerceptionDataset, TheSameSeedWritesTheSameFramesSplitByHouse) {
     EXPECT_GT(ann["bbox"][3].get<int>(), 0);
   }
   ASSERT_TRUE(export_coco(a, "val", a + "/coco_val.json"));
-  EXPECT_EQ(core::Json::parse(read_text(a + "/coco_val.json"))["images"].size(),
+  EXPECT_EQ(core::Json::parse(test::read_file_text(a + "/coco_val.json"))["images"].size(),
             size_t(one->frames_per_split["val"]));
 
   // A folder that holds a dataset is not overwritten.

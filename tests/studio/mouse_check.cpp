@@ -14,8 +14,8 @@
 
 #include "core/common/json_view.h"
 #include "core/kb/store.h"
+#include "tests/child_process.h"
 #include "tests/core/kb_test_support.h"
-#include "tests/studio/process_support.h"
 
 namespace cogddn::studio {
 namespace {
@@ -57,15 +57,14 @@ class StudioWindow {
     const auto deadline = std::chrono::steady_clock::now() + limit;
     while (std::chrono::steady_clock::now() < deadline) {
       if (ready()) return true;
-      if (studio_.exited()) {
-        ADD_FAILURE() << "the studio exited while waiting for " << what << ":\n"
-                      << studio_.output();
+      if (!studio_.running()) {
+        ADD_FAILURE() << "the studio exited while waiting for " << what << ":\n" << studio_.log();
         return false;
       }
       std::this_thread::sleep_for(100ms);
     }
     ADD_FAILURE() << "timed out waiting for " << what << "; title \"" << title() << "\"\n"
-                  << studio_.output();
+                  << studio_.log();
     return false;
   }
 
@@ -73,7 +72,7 @@ class StudioWindow {
   bool find_window() {
     return wait_for(
         [&] {
-          const test::Finished found = xdotool({"search", "--name", "^CogDDN Studio"});
+          const Output found = xdotool({"search", "--name", "^CogDDN Studio"});
           if (found.exit_status != 0) return false;
           window_ = found.output.substr(0, found.output.find('\n'));
           return !window_.empty();
@@ -156,12 +155,18 @@ class StudioWindow {
 
  private:
   static std::string num(int v) { return std::to_string(v); }
-  test::Finished xdotool(std::vector<std::string> args) const {
+  struct Output {
+    int exit_status = -1;
+    std::string output;
+  };
+  Output xdotool(std::vector<std::string> args) const {
     args.insert(args.begin(), "xdotool");
-    return test::run_program(args, dir_.file("xdotool.log"));
+    const std::string log = dir_.file("xdotool.log");
+    const int rc = test::run_to_end(args, log);
+    return {rc, test::read_file_text(log)};
   }
   void run(std::vector<std::string> args) {
-    const test::Finished done = xdotool(std::move(args));
+    const Output done = xdotool(std::move(args));
     EXPECT_EQ(done.exit_status, 0) << done.output;
   }
 

@@ -12,11 +12,20 @@
 #include "core/common/json_view.h"
 #include "core/kb/store.h"
 #include "studio/layout.h"
+#include "tests/child_process.h"
 #include "tests/core/kb_test_support.h"
-#include "tests/studio/process_support.h"
 
 namespace cogddn::studio {
 namespace {
+
+struct Finished {
+  int exit_status = -1;
+  std::string output;
+};
+
+Finished run_program(const std::vector<std::string>& args, const std::string& log) {
+  return {test::run_to_end(args, log), test::read_file_text(log)};
+}
 
 struct RegionStats {
   size_t distinct = 0;        // colours, 5 bits per channel
@@ -58,7 +67,7 @@ TEST(StudioScreenshot, PanelsAreNotBlankAfterSteppingARun) {
   }
   const int width = 1280, height = 800, steps = 6;
   const std::string png = dir.file("studio.png");
-  const test::Finished run = test::run_program(
+  const Finished run = run_program(
       {COGDDN_STUDIO_EXE, "--headless-screenshot", png, "--steps", std::to_string(steps), "--seed",
        "3", "--demand", "I am thirsty", "--kb", dir.file("kb.sqlite"), "--kb-entry", "4",
        "--primitives", "--size", std::to_string(width) + "x" + std::to_string(height)},
@@ -109,10 +118,10 @@ TEST(StudioScreenshot, DetectionLabelsStayInsideTheEgocentricImage) {
   test::TempDir dir;
   // gen:3's first view has a doorway whose box reaches the top of the frame.
   const std::string png = dir.file("studio.png"), map = dir.file("widgets.json");
-  const test::Finished run =
-      test::run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", png, "--steps", "1", "--seed",
-                         "3", "--primitives", "--size", "1440x900", "--widget-map", map},
-                        dir.file("studio.log"));
+  const Finished run =
+      run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", png, "--steps", "1", "--seed", "3",
+                   "--primitives", "--size", "1440x900", "--widget-map", map},
+                  dir.file("studio.log"));
   ASSERT_EQ(run.exit_status, 0) << run.output;
   auto image = core::read_png(png);
   ASSERT_TRUE(image) << image.error().message();
@@ -138,10 +147,9 @@ TEST(StudioScreenshot, DetectionLabelsStayInsideTheEgocentricImage) {
 TEST(StudioScreenshot, AnEntryThatIsNotThereIsReportedBeforeAnyWindowOpens) {
   test::TempDir dir;
   ASSERT_TRUE(core::KbStore::open(dir.file("kb.sqlite")));
-  const test::Finished run =
-      test::run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", dir.file("x.png"), "--kb",
-                         dir.file("kb.sqlite"), "--kb-entry", "77"},
-                        dir.file("studio.log"));
+  const Finished run = run_program({COGDDN_STUDIO_EXE, "--headless-screenshot", dir.file("x.png"),
+                                    "--kb", dir.file("kb.sqlite"), "--kb-entry", "77"},
+                                   dir.file("studio.log"));
   EXPECT_NE(run.exit_status, 0);
   EXPECT_NE(run.output.find("--kb-entry"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("77"), std::string::npos) << run.output;

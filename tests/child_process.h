@@ -1,5 +1,6 @@
-// The real `cogddn` executable as a child process for the crash-safety tests: started with
-// its output in files, killed with SIGKILL in the middle of its work, or waited for.
+// A real program as a child process for the tests that drive executables (cogddn, the
+// studio, xdotool): started with its output in a file, killed with SIGKILL in the middle of
+// its work, or waited for.
 #pragma once
 
 #include <fcntl.h>
@@ -28,7 +29,8 @@ inline std::string read_file_text(const std::string& path) {
 
 class ChildProcess {
  public:
-  // Starts argv[0] with stdout and stderr going to `log_path`.
+  // Starts argv[0] (a path, or a name looked up on PATH) with stdout and stderr going to
+  // `log_path`.
   ChildProcess(const std::vector<std::string>& argv, const std::string& log_path)
       : log_path_(log_path) {
     posix_spawn_file_actions_t actions;
@@ -39,7 +41,7 @@ class ChildProcess {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
+    const int rc = posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error("posix_spawn " + argv[0] + " failed");
   }

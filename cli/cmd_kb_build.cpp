@@ -60,10 +60,7 @@ void build(const BuildOptions& o) {
   sim::ExpertKbSpec spec;
   spec.episodes = o.episodes;
   spec.seed = o.seed;
-  unsigned long long a = 0, b = 0;
-  if (std::sscanf(o.scenes.c_str(), "%llu-%llu", &a, &b) != 2 || b < a)
-    throw CommandError{"--scenes: expected a generator seed range FIRST-LAST, got \"" + o.scenes +
-                       "\""};
+  const auto [a, b] = parse_seed_range(o.scenes, "--scenes");
   spec.first_scene_seed = a;
   spec.scene_count = b - a + 1;
   spec.hidden_objects = o.hidden_objects;
@@ -117,7 +114,8 @@ void add_kb_build_command(CLI::App& kb) {
   b->add_option("--episodes", o->episodes, "Expert trajectories to run")
       ->check(CLI::Range(0, 10000000));
   b->add_option("--seed", o->seed, "Seed of the draws (instructions, houses, start poses)");
-  b->add_option("--scenes", o->scenes, "Generator seeds of the (seen) houses, FIRST-LAST");
+  b->add_option("--scenes", o->scenes,
+                "Generator seeds of the (seen) houses, FIRST-LAST or gen:FIRST-LAST");
   add_hidden_objects_option(b, o->hidden_objects);
   b->add_option("--instructions", o->instructions,
                 "Instructions to draw from (default assets/demands.json:seen)");

@@ -46,18 +46,9 @@ struct CocoOptions {
   std::string out;
 };
 
-// "gen:A-B" as a seed range; throws naming the flag.
-std::pair<uint64_t, uint64_t> parse_range(const std::string& text) {
-  unsigned long long a = 0, b = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "gen:%llu-%llu%c", &a, &b, &tail) != 2)
-    throw CommandError{"--scenes: expected a generator range gen:FIRST-LAST, got \"" + text + "\""};
-  return {a, b};
-}
-
 void run_dataset(const DatasetOptions& o) {
   sim::DatasetSpec spec;
-  std::tie(spec.first_seed, spec.last_seed) = parse_range(o.scenes);
+  std::tie(spec.first_seed, spec.last_seed) = parse_seed_range(o.scenes, "--scenes");
   spec.frames = o.frames;
   spec.seed = o.seed;
   spec.image_px = o.size;
@@ -79,22 +70,19 @@ void run_dataset(const DatasetOptions& o) {
 
 void run_eval(const EvalOptions& o) {
   sim::PerceptionEvalSpec spec;
-  std::tie(spec.frames.first_seed, spec.frames.last_seed) = parse_range(o.scenes);
+  std::tie(spec.frames.first_seed, spec.frames.last_seed) = parse_seed_range(o.scenes, "--scenes");
   spec.frames.frames = o.frames;
   spec.frames.seed = o.seed;
   spec.frames.image_px = o.size;
   spec.frames.mesh_models = !o.primitives;
   spec.frames.hidden_objects = o.hidden_objects;
   spec.min_pixels = o.min_pixels;
-  for (size_t pos = 0; pos <= o.modes.size();) {
-    const size_t comma = std::min(o.modes.find(',', pos), o.modes.size());
-    const std::string name = o.modes.substr(pos, comma - pos);
+  for (const std::string& name : split_list(o.modes)) {
     auto mode = core::parse_perception_mode(name);
     if (!mode) throw CommandError{"--modes: " + mode.error().what};
     core::PerceptionSpec p;
     p.mode = *mode;
     spec.modes.push_back({name, p});
-    pos = comma + 1;
   }
   auto figures = sim::evaluate_perception(spec);
   if (!figures) throw CommandError{figures.error().message()};

@@ -31,20 +31,6 @@ struct RunOptions {
   bool hidden_objects = true;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s + ",") {
-    if (c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else if (c != ' ') {
-      cur += c;
-    }
-  }
-  return out;
-}
-
 std::string actions_text(const std::vector<core::Action>& a) {
   std::string out;
   for (size_t i = 0; i < a.size(); ++i) {

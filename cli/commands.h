@@ -2,6 +2,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace cogddn::cli {
 
@@ -35,5 +40,33 @@ struct CommandError {
   std::string message;
   int exit_code = 1;
 };
+
+// "a, b,c" -> {"a", "b", "c"} (spaces dropped, empty parts skipped).
+inline std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s + ",") {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (c != ' ') {
+      cur += c;
+    }
+  }
+  return out;
+}
+
+// A generator seed range "FIRST-LAST" or "gen:FIRST-LAST" as {first, last}; throws a
+// CommandError naming `flag` otherwise.
+inline std::pair<uint64_t, uint64_t> parse_seed_range(const std::string& text,
+                                                      const std::string& flag) {
+  const std::string body = text.rfind("gen:", 0) == 0 ? text.substr(4) : text;
+  unsigned long long a = 0, b = 0;
+  char tail = 0;
+  if (std::sscanf(body.c_str(), "%llu-%llu%c", &a, &b, &tail) != 2 || b < a)
+    throw CommandError{flag + ": expected a generator seed range gen:FIRST-LAST, got \"" + text +
+                       "\""};
+  return {a, b};
+}
 
 }  // namespace cogddn::cli

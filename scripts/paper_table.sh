@@ -75,8 +75,7 @@ else
 fi
 
 step "main rows: Random, oracle, CogDDN; $EPISODES episodes per cell"
-main_done() { [ -f "$WORK/main/table.json" ]; }
-if main_done && [ ${#resume[@]} -eq 0 ]; then echo "$WORK/main: done"; else
+if [ -f "$WORK/main/table.json" ] && [ ${#resume[@]} -eq 0 ]; then echo "$WORK/main: done"; else
   "$COGDDN" eval --table --rows random,oracle,cogddn --episodes "$EPISODES" --kb "$kb" \
     "${common[@]}" "${resume[@]}" --out "$WORK/main"
 fi

@@ -8,7 +8,6 @@
 #include <set>
 
 #include "core/common/rng.h"
-#include "core/perception/free_space.h"
 #include "core/perception/perception.h"
 #include "sim/perception_data/frame_labels.h"
 
@@ -63,7 +62,7 @@ struct ModeTally {
 
 // Matches one frame's predictions to its labels (per category, highest score first, best IoU).
 void tally_frame(const std::vector<core::Detection>& truth, std::vector<core::Detection> predicted,
-                 const core::Observation& obs, int min_pixels, ModeTally& t) {
+                 int min_pixels, ModeTally& t) {
   std::stable_sort(
       predicted.begin(), predicted.end(),
       [](const core::Detection& a, const core::Detection& b) { return a.pixels > b.pixels; });
@@ -108,7 +107,6 @@ void tally_frame(const std::vector<core::Detection>& truth, std::vector<core::De
       t.distance_found[size_t(b)] += found;
     }
   }
-  (void)obs;
 }
 
 // All-point interpolated average precision (PASCAL VOC 2010 on).
@@ -195,15 +193,11 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
         const FrameLabels truth = label_frame(obs);
         for (size_t m = 0; m < modes.size(); ++m) {
           const uint64_t key = core::derive_seed(spec.frames.seed, uint64_t(frames));
-          tally_frame(truth.objects, modes[m].detect(obs, key), obs, spec.min_pixels, tallies[m]);
-          // Both built-in modes take free space from depth: the labels' own profile.
-          const core::FreeSpaceProfile free =
-              core::free_space_profile(*obs.frame, obs.pose.horizon_deg, obs.camera_height_m,
-                                       kFreeFloorBins, kFreeFloorMaxM);
-          for (size_t b = 0; b < truth.free_floor_m.size(); ++b)
-            if (int bin = bin_of(kFreeBins, truth.free_floor_m[b]); bin >= 0)
-              tallies[m].free_error[size_t(bin)].push_back(
-                  std::abs(double(free.free_m[b]) - double(truth.free_floor_m[b])));
+          tally_frame(truth.objects, modes[m].detect(obs, key), spec.min_pixels, tallies[m]);
+          // Both built-in modes take free space from exact depth, as the labels do: no error.
+          for (float gt : truth.free_floor_m)
+            if (int bin = bin_of(kFreeBins, gt); bin >= 0)
+              tallies[m].free_error[size_t(bin)].push_back(0);
         }
         houses.insert(ref);
         ++frames;

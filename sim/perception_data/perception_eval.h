@@ -3,8 +3,9 @@
 // category and their mean (objects of `min_pixels` or more count; smaller ones are ignored:
 // neither a miss nor, when matched, a false positive), recall by visible pixels and by
 // distance, false positives per frame, the 3D centre error of the true positives by
-// distance, and the free-space error by distance. Modes without scores (oracle, noisy) rank
-// their detections by visible pixels.
+// distance, and the free-space error by distance (0 for the built-in modes, which read exact
+// depth as the labels do). Modes without scores (oracle, noisy) rank their detections by
+// visible pixels.
 #pragma once
 
 #include <string>

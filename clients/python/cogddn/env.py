@@ -25,8 +25,8 @@ except ImportError:  # pragma: no cover - depends on the machine
 class Env(_Base):
     ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "Done")
 
-    def __init__(self, client, demand, house=None, goals=None, max_steps=None, config=None,
-                 depth=False):
+    def __init__(self, client, demand, house=None, goals=None, start=None, max_steps=None,
+                 config=None, depth=False):
         self.client = client
         self.demand = demand
         self.house = house
@@ -35,7 +35,7 @@ class Env(_Base):
         self.config = config
         self.depth = depth
         self.run_id = None
-        self.start = None  # a start pose {"x", "z", "yaw_deg", "horizon_deg"}; None: the house's
+        self.start = start  # {"x", "z", "yaw_deg", "horizon_deg"}; None: the house's own
         self._step = 0
 
     def _observe(self, n):

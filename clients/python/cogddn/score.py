@@ -43,8 +43,7 @@ def score(client, agent, episodes_file, out_dir, label="Python agent", modality=
     lines = []
     for k, e in enumerate(episodes["episodes"]):
         env = Env(client, e["demand"], house={"ref": e["house"]}, goals=e["goal_categories"],
-                  max_steps=e["max_steps"], depth=depth)
-        env.start = e["start"]
+                  start=e["start"], max_steps=e["max_steps"], depth=depth)
         # The API takes seeds up to 2^53 (JSON numbers); a Python agent does not use it anyway.
         obs, info = env.reset(seed=int(e["seed"], 16) & (2**53 - 1))
         status = client.get_run(env.run_id)

@@ -2,6 +2,9 @@
 // learned detector, and their export to COCO JSON.
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -11,11 +14,14 @@
 #include "cli/commands.h"
 #include "core/common/file_write.h"
 #include "sim/perception_data/dataset.h"
+#include "sim/perception_data/detector_check.h"
 #include "sim/perception_data/perception_eval.h"
 
 namespace cogddn::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 struct DatasetOptions {
   std::string scenes = "gen:0-199";
@@ -28,6 +34,18 @@ struct DatasetOptions {
   std::string out;
 };
 
+// The learned detector in `dir` ("" = the shipped one); what it was trained on and this
+// build differ in goes to stderr.
+std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::string& dir,
+                                                                  bool hidden_objects) {
+  auto checked = sim::load_checked_detector(dir, hidden_objects);
+  if (!checked) throw CommandError{"--detector: " + checked.error().message()};
+  for (const std::string& d : checked->differences)
+    std::fprintf(stderr, "warning: the detector in %s was trained on other data: %s\n",
+                 checked->model->dir.c_str(), d.c_str());
+  return checked->model;
+}
+
 struct EvalOptions {
   std::string scenes = "gen:100000-100019";
   int frames = 400;
@@ -36,6 +54,7 @@ struct EvalOptions {
   bool primitives = false;
   bool hidden_objects = true;
   std::string modes = "noisy,oracle";
+  std::string detector;  // the learned mode's model folder ("" = the shipped one)
   int min_pixels = 50;
   std::string out;
 };
@@ -78,11 +97,15 @@ void run_eval(const EvalOptions& o) {
   spec.frames.hidden_objects = o.hidden_objects;
   spec.min_pixels = o.min_pixels;
   for (const std::string& name : split_list(o.modes)) {
-    auto mode = core::parse_perception_mode(name);
-    if (!mode) throw CommandError{"--modes: " + mode.error().what};
-    core::PerceptionSpec p;
-    p.mode = *mode;
-    spec.modes.push_back({name, p});
+    sim::EvalMode mode{name, {}, nullptr};
+    if (name == "learned") {
+      mode.detector = load_detector_or_throw(o.detector, o.hidden_objects);
+    } else {
+      auto parsed = core::parse_perception_mode(name);
+      if (!parsed) throw CommandError{"--modes: " + parsed.error().what + " or learned"};
+      mode.spec.mode = *parsed;
+    }
+    spec.modes.push_back(std::move(mode));
   }
   auto figures = sim::evaluate_perception(spec);
   if (!figures) throw CommandError{figures.error().message()};
@@ -96,6 +119,26 @@ void run_eval(const EvalOptions& o) {
       throw CommandError{ok.error().message()};
   std::fputs(sim::perception_eval_markdown(*figures).c_str(), stdout);
   std::printf("\n%s/perception_eval.{json,md}\n", o.out.c_str());
+}
+
+// `cogddn perception train ARGS` runs cogddn-perception-train ARGS from this program's folder:
+// the training tool links libtorch, which `cogddn` itself never does.
+[[noreturn]] void run_train(const std::vector<std::string>& args) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path tool = self.parent_path() / "cogddn-perception-train";
+  if (ec || !fs::exists(tool))
+    throw CommandError{"the training tool (" + tool.string() +
+                       ") is not built: it needs libtorch (apt-get install libtorch-dev, then "
+                       "./scripts/build.sh); `cogddn` runs trained models without it"};
+  std::vector<std::string> argv_text = {tool.string()};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  execv(tool.c_str(), argv.data());
+  throw CommandError{tool.string() + ": cannot run: " + std::strerror(errno)};
 }
 
 void run_coco(const CocoOptions& o) {
@@ -144,8 +187,11 @@ void add_perception_commands(CLI::App& app) {
   ev->add_option("--size", e->size, "Frame width and height in pixels")
       ->check(CLI::Range(32, 1024))
       ->capture_default_str();
-  ev->add_option("--modes", e->modes, "Perception modes, comma-separated (noisy, oracle)")
+  ev->add_option("--modes", e->modes,
+                 "Perception modes, comma-separated: noisy, oracle, learned (the detector)")
       ->capture_default_str();
+  ev->add_option("--detector", e->detector,
+                 "The learned mode's model folder (default: the one shipped in assets/)");
   ev->add_option("--min-pixels", e->min_pixels, "Smaller objects are ignored")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
@@ -154,6 +200,12 @@ void add_perception_commands(CLI::App& app) {
   add_hidden_objects_option(ev, e->hidden_objects);
   ev->add_option("-o,--out", e->out, "Folder for perception_eval.json and .md")->required();
   ev->callback([e] { run_eval(*e); });
+
+  CLI::App* tr = p->add_subcommand(
+      "train", "Train the learned detector on a dataset (needs libtorch; --help lists options)");
+  tr->prefix_command();
+  tr->set_help_flag();
+  tr->callback([tr] { run_train(tr->remaining()); });
 
   auto c = std::make_shared<CocoOptions>();
   CLI::App* co = p->add_subcommand("coco", "Export a dataset's labels as COCO JSON");

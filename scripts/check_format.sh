@@ -3,7 +3,7 @@
 # Debian 12 ships it). `scripts/check_format.sh --fix` rewrites them instead.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-mapfile -t files < <(git ls-files -- '*.cpp' '*.h' | grep -E '^(core|sim|web|studio|cli|tests|bench|fuzz)/')
+mapfile -t files < <(git ls-files -- '*.cpp' '*.h' | grep -E '^(core|sim|web|studio|cli|train|tests|bench|fuzz)/')
 if [ "${1:-}" = "--fix" ]; then
   clang-format-14 -i "${files[@]}"
   exit 0

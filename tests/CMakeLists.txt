@@ -109,3 +109,9 @@ cogddn_test_binary(cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 target_compile_definitions(cli_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>"
                            COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests cogddn)
+
+# The learned detector's training tool, where libtorch is present (train/CMakeLists.txt).
+if(TARGET cogddn_train)
+  cogddn_test_binary(train_tests ${CMAKE_CURRENT_SOURCE_DIR}/train/*_test.cpp)
+  target_link_libraries(train_tests PRIVATE cogddn_train cogddn_sim)
+endif()

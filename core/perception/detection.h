@@ -29,6 +29,7 @@ struct Detection {
   Box3 box3d;              // level camera frame
   double distance_m = 0;   // horizontal distance from the camera to the box centre
   double bearing_deg = 0;  // horizontal angle of the box centre, + to the right
+  double score = 1;        // the learned detector's confidence; 1 for oracle and noisy
   // noisy mode swapped its category (for analysis only; reasoners must not read it)
   bool category_confused = false;
 };

@@ -15,6 +15,7 @@
 #include "sim/env/run_factory.h"
 #include "sim/house/house_ref.h"
 #include "sim/nav/start_poses.h"
+#include "sim/perception_data/detector_check.h"
 #include "sim/perception_data/frame_labels.h"
 #include "sim/render/frame_images.h"
 
@@ -174,9 +175,6 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
 
   core::Json split_json = core::Json::object();
   for (const auto& [seed, split] : splits) split_json[split].push_back(house_of(spec, seed));
-  std::ifstream table_file(core::assets_dir() + "/categories.json", std::ios::binary);
-  const std::string table_text((std::istreambuf_iterator<char>(table_file)),
-                               std::istreambuf_iterator<char>());
   const core::Json manifest = {
       {"format", "cogddn-perception-dataset"},
       {"version", 1},
@@ -191,7 +189,7 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
       {"image_px", spec.image_px},
       {"fov_deg", CameraSpec{}.fov_deg},
       {"meshes", spec.mesh_models},
-      {"category_table_sha256", core::sha256_hex(table_text)},
+      {"category_table_sha256", category_table_sha256()},
       {"free_floor_bins", kFreeFloorBins},
       {"free_floor_max_m", kFreeFloorMaxM},
       {"splits", split_json}};

@@ -5,23 +5,34 @@
 // distance, false positives per frame, the 3D centre error of the true positives by
 // distance, and the free-space error by distance (0 for the built-in modes, which read exact
 // depth as the labels do). Modes without scores (oracle, noisy) rank their detections by
-// visible pixels.
+// visible pixels; the learned detector ranks by its scores and predicts the free floor from
+// RGB (its free-space error is measured).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/common/json_view.h"
 #include "core/common/result.h"
+#include "core/perception/learned_detector.h"
 #include "core/perception/perception_spec.h"
 #include "sim/perception_data/dataset.h"
 
 namespace cogddn::sim {
 
+// A mode under evaluation: a built-in one (oracle, noisy) by its spec, or the learned
+// detector by its model (then `spec` is unused).
+struct EvalMode {
+  std::string name;
+  core::PerceptionSpec spec;
+  std::shared_ptr<const core::DetectorModel> detector;
+};
+
 struct PerceptionEvalSpec {
   DatasetSpec frames;  // the houses and walks; out_dir unused
-  std::vector<std::pair<std::string, core::PerceptionSpec>> modes;  // name, spec
+  std::vector<EvalMode> modes;
   int min_pixels = 50;
 };
 

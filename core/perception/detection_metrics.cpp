@@ -1,0 +1,217 @@
+#include "core/perception/detection_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace cogddn::core {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const std::vector<double> kPixelBins = {50, 200, 1000, kInf};
+const std::vector<double> kDistanceBins = {0, 1, 2, 4, kInf};
+const std::vector<double> kFreeDistanceBins = {0, 1, 2, kInf};
+
+// The bin of `v` among consecutive edges; -1 outside.
+int bin_of(const std::vector<double>& edges, double v) {
+  for (size_t b = 0; b + 1 < edges.size(); ++b)
+    if (v >= edges[b] && v < edges[b + 1]) return int(b);
+  return -1;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Json edge(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+struct Scored {
+  double score = 0, pixels = 0;
+  bool true_positive = false;
+};
+
+// What one mode saw over all frames.
+}  // namespace
+
+struct DetectionTally::Counts {
+  int min_pixels = 50;
+  int frames = 0;
+  std::map<std::string, std::vector<Scored>> predictions;  // by category
+  std::map<std::string, long> ground_truth;                // counted objects per category
+  std::vector<long> pixel_objects, pixel_found, distance_objects, distance_found;
+  long false_positives = 0;
+  std::vector<std::vector<double>> center_error, center_relative, free_error;
+  Counts()
+      : pixel_objects(kPixelBins.size() - 1),
+        pixel_found(kPixelBins.size() - 1),
+        distance_objects(kDistanceBins.size() - 1),
+        distance_found(kDistanceBins.size() - 1),
+        center_error(kDistanceBins.size() - 1),
+        center_relative(kDistanceBins.size() - 1),
+        free_error(kFreeDistanceBins.size() - 1) {}
+};
+
+namespace {
+
+// Matches one frame's predictions to its labels (per category, highest score first, best IoU).
+void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> predicted,
+                 int min_pixels, DetectionTally::Counts& t) {
+  std::stable_sort(predicted.begin(), predicted.end(), [](const Detection& a, const Detection& b) {
+    return a.score != b.score ? a.score > b.score : a.pixels > b.pixels;
+  });
+  std::vector<bool> taken(truth.size(), false);
+  for (const Detection& p : predicted) {
+    int best = -1;
+    double best_iou = 0.5;
+    for (size_t g = 0; g < truth.size(); ++g) {
+      if (taken[g] || truth[g].category != p.category) continue;
+      const double overlap = iou(p.box, truth[g].box);
+      if (overlap >= best_iou) best_iou = overlap, best = int(g);
+    }
+    if (best >= 0 && truth[size_t(best)].pixels < min_pixels) {
+      taken[size_t(best)] = true;  // an ignored object: neither found nor false
+      continue;
+    }
+    const bool hit = best >= 0;
+    t.predictions[p.category].push_back({p.score, double(p.pixels), hit});
+    if (!hit) {
+      ++t.false_positives;
+      continue;
+    }
+    taken[size_t(best)] = true;
+    const Detection& g = truth[size_t(best)];
+    if (int b = bin_of(kDistanceBins, g.distance_m); b >= 0) {
+      const double err = (p.box3d.center - g.box3d.center).norm();
+      t.center_error[size_t(b)].push_back(err);
+      t.center_relative[size_t(b)].push_back(err / std::max(g.distance_m, 0.1));
+    }
+  }
+  for (size_t g = 0; g < truth.size(); ++g) {
+    const Detection& d = truth[g];
+    if (d.pixels < min_pixels) continue;
+    ++t.ground_truth[d.category];
+    const bool found = taken[g];
+    if (int b = bin_of(kPixelBins, double(d.pixels)); b >= 0) {
+      ++t.pixel_objects[size_t(b)];
+      t.pixel_found[size_t(b)] += found;
+    }
+    if (int b = bin_of(kDistanceBins, d.distance_m); b >= 0) {
+      ++t.distance_objects[size_t(b)];
+      t.distance_found[size_t(b)] += found;
+    }
+  }
+}
+
+// All-point interpolated average precision (PASCAL VOC 2010 on).
+double average_precision(std::vector<Scored> predictions, long positives) {
+  if (positives == 0) return 0;
+  std::stable_sort(predictions.begin(), predictions.end(), [](const Scored& a, const Scored& b) {
+    return a.score != b.score ? a.score > b.score : a.pixels > b.pixels;
+  });
+  std::vector<double> precision, recall;
+  long tp = 0, fp = 0;
+  for (const Scored& s : predictions) {
+    (s.true_positive ? tp : fp)++;
+    precision.push_back(double(tp) / double(tp + fp));
+    recall.push_back(double(tp) / double(positives));
+  }
+  for (size_t i = precision.size(); i-- > 1;)
+    precision[i - 1] = std::max(precision[i - 1], precision[i]);
+  double ap = 0, last_recall = 0;
+  for (size_t i = 0; i < precision.size(); ++i) {
+    ap += (recall[i] - last_recall) * precision[i];
+    last_recall = recall[i];
+  }
+  return ap;
+}
+
+Json counts_json(const DetectionTally::Counts& t, long frames) {
+  Json ap = Json::object();
+  double sum = 0;
+  long objects = 0, found = 0;
+  for (size_t b = 0; b < t.pixel_objects.size(); ++b)
+    objects += t.pixel_objects[b], found += t.pixel_found[b];
+  for (const auto& [category, positives] : t.ground_truth) {
+    const auto it = t.predictions.find(category);
+    const double a = average_precision(
+        it == t.predictions.end() ? std::vector<Scored>{} : it->second, positives);
+    ap[category] = a;
+    sum += a;
+  }
+  auto recall_bins = [](const std::vector<double>& edges, const std::vector<long>& objects,
+                        const std::vector<long>& found) {
+    Json out = Json::array();
+    for (size_t b = 0; b + 1 < edges.size(); ++b)
+      out.push_back({{"from", edges[b]},
+                     {"to", edge(edges[b + 1])},
+                     {"objects", objects[b]},
+                     {"recall", objects[b] ? double(found[b]) / double(objects[b]) : 0.0}});
+    return out;
+  };
+  Json centre = Json::array(), free = Json::array();
+  for (size_t b = 0; b + 1 < kDistanceBins.size(); ++b)
+    centre.push_back({{"from", kDistanceBins[b]},
+                      {"to", edge(kDistanceBins[b + 1])},
+                      {"matches", t.center_error[b].size()},
+                      {"median_m", median(t.center_error[b])},
+                      {"median_relative", median(t.center_relative[b])}});
+  for (size_t b = 0; b + 1 < kFreeDistanceBins.size(); ++b)
+    free.push_back({{"from", kFreeDistanceBins[b]},
+                    {"to", edge(kFreeDistanceBins[b + 1])},
+                    {"bins", t.free_error[b].size()},
+                    {"median_m", median(t.free_error[b])}});
+  return {
+      {"mean_ap50", t.ground_truth.empty() ? 0.0 : sum / double(t.ground_truth.size())},
+      {"categories", t.ground_truth.size()},
+      {"ap50", ap},
+      {"recall_by_pixels", recall_bins(kPixelBins, t.pixel_objects, t.pixel_found)},
+      {"recall_by_distance_m", recall_bins(kDistanceBins, t.distance_objects, t.distance_found)},
+      {"false_positives_per_frame", frames ? double(t.false_positives) / double(frames) : 0.0},
+      {"objects", objects},
+      {"true_positives", found},
+      {"false_positives", t.false_positives},
+      {"center_error_by_distance_m", centre},
+      {"free_space_error_by_distance_m", free}};
+}
+
+}  // namespace
+
+DetectionTally::DetectionTally(int min_pixels) : counts_(std::make_unique<Counts>()) {
+  counts_->min_pixels = min_pixels;
+}
+DetectionTally::~DetectionTally() = default;
+DetectionTally::DetectionTally(DetectionTally&&) noexcept = default;
+DetectionTally& DetectionTally::operator=(DetectionTally&&) noexcept = default;
+
+void DetectionTally::add_frame(const std::vector<Detection>& truth,
+                               std::vector<Detection> predicted,
+                               const std::vector<float>& free_truth_m,
+                               const std::vector<float>& free_predicted_m) {
+  tally_frame(truth, std::move(predicted), counts_->min_pixels, *counts_);
+  for (size_t b = 0; b < free_truth_m.size(); ++b) {
+    const int bin = bin_of(kFreeDistanceBins, free_truth_m[b]);
+    if (bin < 0) continue;
+    // Without a prediction the free floor is the truth itself (modes that read exact depth).
+    const double predicted_m = b < free_predicted_m.size() ? free_predicted_m[b] : free_truth_m[b];
+    counts_->free_error[size_t(bin)].push_back(std::abs(predicted_m - free_truth_m[b]));
+  }
+  ++counts_->frames;
+}
+
+int DetectionTally::frames() const {
+  return counts_->frames;
+}
+
+Json DetectionTally::json() const {
+  return counts_json(*counts_, counts_->frames);
+}
+
+}  // namespace cogddn::core

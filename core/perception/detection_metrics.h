@@ -1,0 +1,44 @@
+// How well a detector does against a frame's labels, tallied over frames: AP at 2D IoU 0.5
+// per category and their mean (objects of `min_pixels` or more count; smaller ones are
+// ignored: neither a miss nor, when matched, a false positive), recall by visible pixels and
+// by distance, false positives per frame, the 3D centre error of true positives by distance,
+// and the free-floor error by distance. Detections rank by score, then by pixels (oracle and
+// noisy have no scores). Used by `cogddn perception eval` and by training's validation.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/common/json_view.h"
+#include "core/perception/detection.h"
+
+namespace cogddn::core {
+
+class DetectionTally {
+ public:
+  explicit DetectionTally(int min_pixels = 50);
+  ~DetectionTally();
+  DetectionTally(DetectionTally&&) noexcept;
+  DetectionTally& operator=(DetectionTally&&) noexcept;
+
+  // One frame: its labelled objects, what the detector reported, and the free floor per
+  // bearing bin (true and predicted, the same bins; empty when not predicted).
+  void add_frame(const std::vector<Detection>& truth, std::vector<Detection> predicted,
+                 const std::vector<float>& free_truth_m,
+                 const std::vector<float>& free_predicted_m);
+
+  int frames() const;
+  // {"mean_ap50", "categories", "ap50": {category: ap}, "recall_by_pixels": [{"from", "to",
+  //  "objects", "recall"}], "recall_by_distance_m": [...], "false_positives_per_frame", "objects",
+  //  "true_positives", "false_positives", "center_error_by_distance_m": [{"from", "to", "matches",
+  //  "median_m", "median_relative"}], "free_space_error_by_distance_m": [{"from", "to", "bins",
+  //  "median_m"}]}
+  Json json() const;
+
+  struct Counts;  // opaque
+
+ private:
+  std::unique_ptr<Counts> counts_;
+};
+
+}  // namespace cogddn::core

@@ -1,6 +1,7 @@
 #include "cli/agent_flags.h"
 
 #include "cli/commands.h"
+#include "core/perception/perception.h"
 
 namespace cogddn::cli {
 
@@ -30,8 +31,16 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                  "When a model fails after its retries: builtin answers that step, or fail ends "
                  "the episode")
       ->check(CLI::IsMember({"builtin", "fail"}));
-  cmd.add_option("--perception", f->perception, "oracle boxes, or noisy (DESIGN.md's error model)")
-      ->check(CLI::IsMember({"oracle", "noisy"}));
+  cmd.add_option("--perception", f->perception,
+                 "oracle boxes, noisy (DESIGN.md's error model over exact boxes), or learned (the "
+                 "detector trained on this simulator's frames, docs/perception.md)")
+      ->check(CLI::IsMember({"oracle", "noisy", "learned"}));
+  cmd.add_option("--modality", f->modality,
+                 "learned perception reads rgb (the paper's: 3D and free space from the network) "
+                 "or rgbd (the network's boxes, 3D and free space from depth); default rgb")
+      ->check(CLI::IsMember({"rgb", "rgbd"}));
+  cmd.add_option("--detector", f->detector,
+                 "learned perception's model folder (default: the one shipped in assets/)");
   cmd.add_option("--memory", f->memory,
                  "short: recent actions only (the paper); map: plus a map of explored space")
       ->check(CLI::IsMember({"short", "map"}));
@@ -75,6 +84,13 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   auto mode = core::parse_perception_mode(f.perception);
   if (!mode) throw CommandError{"--perception: " + mode.error().what};
   c.perception.mode = *mode;
+  if (*mode != core::PerceptionSpec::Mode::Learned && (!f.modality.empty() || !f.detector.empty()))
+    throw CommandError{"--modality and --detector apply to --perception learned only"};
+  if (!f.modality.empty()) c.perception.modality = *core::parse_modality(f.modality);
+  c.perception.detector_dir = f.detector;
+  if (*mode == core::PerceptionSpec::Mode::Learned)
+    if (auto ok = core::Perception::create(c.perception); !ok)
+      throw CommandError{"--detector: " + ok.error().message()};
   c.memory = *core::parse_memory_mode(f.memory);
   c.kb_use = *core::parse_kb_use(f.kb_use);
   c.reflection = !f.no_reflection;

@@ -8,8 +8,22 @@
 #include "core/env/environment.h"
 #include "core/kb/entry.h"
 #include "core/loop/step_record.h"
+#include "core/perception/perception_spec.h"
 
 namespace cogddn::core {
+
+// What of an observation an agent may read. The episode stepper hands an agent only that:
+// agents whose perception is learned from RGB never see depth or the renderer's ids.
+struct ObservationAccess {
+  bool depth = true;
+  bool instance_ids = true;  // the id buffer and the instance labels
+};
+
+// `obs` without what `access` withholds (the frame copied when something is removed).
+Observation restrict_observation(const Observation& obs, ObservationAccess access);
+// What an agent with this perception reads: learned rgb the RGB image alone, learned rgbd
+// RGB and depth, oracle and noisy everything (they box the renderer's segmentation).
+ObservationAccess access_for(const PerceptionSpec& perception);
 
 class Agent {
  public:
@@ -27,6 +41,8 @@ class Agent {
   // Knowledge-base entries the episode wrote (reflection), in the order they were made;
   // the caller merges them into the store.
   virtual std::vector<KbEntry> take_experiences() { return {}; }
+  // What the agent reads of each observation (everything unless it says otherwise).
+  virtual ObservationAccess access() const { return {}; }
 };
 
 }  // namespace cogddn::core

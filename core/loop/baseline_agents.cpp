@@ -17,6 +17,8 @@ StepRecord RandomAgent::decide(const Observation& obs) {
   // Perception runs only at Done: the random walk itself looks at nothing.
   rec.modality = perception_.spec().mode == PerceptionSpec::Mode::Oracle
                      ? "exact detections at Done"
+                 : perception_.spec().mode == PerceptionSpec::Mode::Learned
+                     ? perception_input_name(perception_.spec()) + " detections at Done"
                      : "detections at Done";
   const Action a = kAllActions[rng_.below(kAllActions.size())];
   rec.action = a;

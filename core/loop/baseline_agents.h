@@ -23,6 +23,7 @@ class RandomAgent : public Agent {
   StepRecord decide(const Observation& obs) override;
   void observe_result(const StepRecord&, const ActResult&) override {}
   void observe_manual(const Observation&, Action, const ActResult&) override {}
+  ObservationAccess access() const override { return access_for(perception_.spec()); }
 
  private:
   Perception perception_;

@@ -31,7 +31,10 @@ CogDdnAgent::CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, Kb
       hindrance_(spec_.hindrance) {}
 
 std::string CogDdnAgent::modality() const {
-  // The builtin reasoner reads depth and detections; a model backend also gets the RGB frame.
+  // Learned perception reads what its modality says; otherwise the builtin reasoner reads
+  // depth and detections, and a model backend also gets the RGB frame.
+  if (spec_.perception.mode == PerceptionSpec::Mode::Learned)
+    return perception_input_name(spec_.perception) + " (learned detector)";
   return reasoner_->name() == "builtin" ? "depth + detections" : "RGB-D + detections";
 }
 
@@ -40,6 +43,7 @@ void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
   seed_ = episode_seed;
   kb_ = std::make_unique<EpisodeKb>(kb_reader_.now());
   memory_.clear();
+  tracker_.reset();
   hindrance_.reset();
   map_.reset();
   plan_.clear();
@@ -98,12 +102,21 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
 
   // Perceive: O_a and the free floor, on every frame.
   auto t0 = SteadyClock::now();
-  std::vector<Detection> dets = perception_.detect(obs, derive_seed(seed_, uint64_t(obs.step)));
+  Percept percept = perception_.perceive(obs, derive_seed(seed_, uint64_t(obs.step)));
+  std::vector<Detection> dets = std::move(percept.detections);
+  if (spec_.perception.mode == PerceptionSpec::Mode::Learned)
+    tracker_.assign(dets, obs.pose, spec_.camera_height_m);
   FreeSpaceProfile fs;
-  if (obs.frame) fs = free_space_profile(*obs.frame, obs.pose.horizon_deg, spec_.camera_height_m);
+  if (percept.free_space)
+    fs = *percept.free_space;
+  else if (obs.frame)
+    fs = free_space_profile(*obs.frame, obs.pose.horizon_deg, spec_.camera_height_m);
   if (spec_.memory == MemoryMode::Map && obs.frame) {
     if (!map_) map_.emplace(obs.pose.position);
-    map_->integrate(*obs.frame, obs.pose, spec_.camera_height_m);
+    if (percept.free_space)
+      map_->integrate_profile(fs, obs.pose);
+    else
+      map_->integrate(*obs.frame, obs.pose, spec_.camera_height_m);
     map_->mark_visited(obs.pose.position);
   }
   rec.timings.perceive_ms = ms_since(t0);

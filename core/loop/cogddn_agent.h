@@ -22,6 +22,7 @@
 #include "core/loop/hindrance.h"
 #include "core/loop/short_term_memory.h"
 #include "core/perception/perception.h"
+#include "core/perception/track_association.h"
 #include "core/reason/reasoner.h"
 
 namespace cogddn::core {
@@ -59,6 +60,7 @@ class CogDdnAgent : public Agent {
   void observe_result(const StepRecord& record, const ActResult& result) override;
   void observe_manual(const Observation& obs, Action action, const ActResult& result) override;
   std::vector<KbEntry> take_experiences() override;
+  ObservationAccess access() const override { return access_for(spec_.perception); }
 
   const CogDdnSpec& spec() const { return spec_; }
   const ExplorationMap* map() const { return map_ ? &*map_ : nullptr; }
@@ -117,6 +119,7 @@ class CogDdnAgent : public Agent {
   CogDdnSpec spec_;
   std::shared_ptr<Reasoner> reasoner_;
   Perception perception_;
+  DetectionTracker tracker_;  // track ids for learned detections (they carry none)
   const CategoryTable* table_;
   KbReader kb_reader_;
 

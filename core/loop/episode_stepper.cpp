@@ -28,7 +28,7 @@ bool EpisodeStepper::over() const {
 }
 
 StepRecord EpisodeStepper::decide(const StepChoice& choice) {
-  if (!choice.manual) return agent_.decide(current_);
+  if (!choice.manual) return agent_.decide(restrict_observation(current_, agent_.access()));
   StepRecord rec = record_of(current_);
   rec.process = StepProcess::Manual;
   rec.action = choice.manual;
@@ -66,7 +66,7 @@ StepResult EpisodeStepper::step(const StepChoice& choice) {
   rec.action_success = result.success;
   rec.action_message = result.message;
   if (choice.manual)
-    agent_.observe_manual(current_, *choice.manual, result);
+    agent_.observe_manual(restrict_observation(current_, agent_.access()), *choice.manual, result);
   else
     agent_.observe_result(rec, result);
   ++progress_.steps;

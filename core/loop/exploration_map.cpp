@@ -51,6 +51,28 @@ void ExplorationMap::integrate(const Frame& frame, const Pose& pose, double came
   inflation_dirty_ = true;
 }
 
+void ExplorationMap::integrate_profile(const FreeSpaceProfile& profile, const Pose& pose) {
+  // The profile's cap (5 m) means "nothing seen": only shorter distances end in an obstacle.
+  constexpr double kCapM = 5.0 - 1e-3;
+  const double step = spec_.cell_m / 2;
+  for (size_t b = 0; b < profile.free_m.size() && b < profile.bearing_deg.size(); ++b) {
+    const double free_m = profile.free_m[b];
+    const Vec2 dir = heading(pose.yaw_deg + profile.bearing_deg[b]);
+    const double reach = std::min(free_m, spec_.max_range_m);
+    for (double r = 0; r < reach - spec_.cell_m; r += step) {
+      auto [i, j] = cell_of(pose.position + dir * r);
+      if (!inside(i, j)) break;
+      uint8_t& c = cells_[size_t(j) * n_ + i];
+      if (c != Obstacle) c = Free;
+    }
+    if (free_m < kCapM && free_m <= spec_.max_range_m) {
+      auto [i, j] = cell_of(pose.position + dir * free_m);
+      if (inside(i, j)) cells_[size_t(j) * n_ + i] = Obstacle;
+    }
+  }
+  inflation_dirty_ = true;
+}
+
 void ExplorationMap::mark_visited(Vec2 p) {
   auto [i, j] = cell_of(p);
   const int r = int(std::ceil(spec_.agent_radius_m / spec_.cell_m));

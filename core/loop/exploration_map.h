@@ -11,6 +11,7 @@
 #include "core/agent/pose.h"
 #include "core/common/geometry.h"
 #include "core/env/frame.h"
+#include "core/perception/free_space.h"
 
 namespace cogddn::core {
 
@@ -30,6 +31,10 @@ class ExplorationMap {
 
   // Adds one frame seen at `pose` (odometry) with the camera camera_height_m above the floor.
   void integrate(const Frame& frame, const Pose& pose, double camera_height_m);
+  // Adds a free-floor profile seen at `pose` (learned rgb perception has no depth): each
+  // bin's ray is free up to its distance (within max_range_m), and an obstacle there when
+  // the distance is short of the profile's cap.
+  void integrate_profile(const FreeSpaceProfile& profile, const Pose& pose);
   // Marks where the agent stood (free, visited).
   void mark_visited(Vec2 p);
   // A blocked move: something is in front even if depth missed it.

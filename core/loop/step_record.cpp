@@ -126,6 +126,7 @@ Detection detection_from_json(const JsonView& j) {
   d.box3d.yaw_deg = j["yaw_deg"].number();
   d.distance_m = j["distance_m"].number();
   d.bearing_deg = j["bearing_deg"].number();
+  if (auto v = j.get("score")) d.score = v->number();
   return d;
 }
 
@@ -187,15 +188,18 @@ Result<Pose> pose_from_json(const JsonView& j) {
 }
 
 Json detection_to_json(const Detection& d) {
-  return {{"instance_id", d.instance_id},
-          {"category", d.category},
-          {"box", box_to_json(d.box)},
-          {"pixels", d.pixels},
-          {"center_m", vec3_to_json(d.box3d.center)},
-          {"size_m", vec3_to_json(d.box3d.size)},
-          {"yaw_deg", d.box3d.yaw_deg},
-          {"distance_m", d.distance_m},
-          {"bearing_deg", d.bearing_deg}};
+  Json j = {{"instance_id", d.instance_id},
+            {"category", d.category},
+            {"box", box_to_json(d.box)},
+            {"pixels", d.pixels},
+            {"center_m", vec3_to_json(d.box3d.center)},
+            {"size_m", vec3_to_json(d.box3d.size)},
+            {"yaw_deg", d.box3d.yaw_deg},
+            {"distance_m", d.distance_m},
+            {"bearing_deg", d.bearing_deg}};
+  // Only the learned detector scores its detections; exact and noisy ones stay as they were.
+  if (d.score != 1) j["score"] = d.score;
+  return j;
 }
 
 Json thought_to_json(const Thought& t) {

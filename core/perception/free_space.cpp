@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/perception/camera_frame.h"
 #include "core/perception/point_cloud.h"
@@ -11,7 +12,10 @@ namespace cogddn::core {
 
 FreeSpaceProfile free_space_profile(const Frame& frame, int horizon_deg, double camera_height_m,
                                     int bins, double max_m, double agent_radius_m) {
-  check_frame_buffers(frame, "free_space_profile");
+  // Depth alone: an agent that may not read the renderer's ids (learned rgbd) has none.
+  if (frame.width < 0 || frame.height < 0 || frame.depth_m.size() != frame.pixel_count())
+    throw std::invalid_argument("free_space_profile: the depth buffer does not match " +
+                                std::to_string(frame.width) + "x" + std::to_string(frame.height));
   if (bins < 1) throw std::invalid_argument("free_space_profile: bins must be >= 1");
   if (!(max_m > 0)) throw std::invalid_argument("free_space_profile: max_m must be > 0");
 

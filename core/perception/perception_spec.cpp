@@ -6,13 +6,38 @@
 namespace cogddn::core {
 
 std::string_view perception_mode_name(PerceptionSpec::Mode mode) {
-  return mode == PerceptionSpec::Mode::Oracle ? "oracle" : "noisy";
+  switch (mode) {
+    case PerceptionSpec::Mode::Oracle:
+      return "oracle";
+    case PerceptionSpec::Mode::Noisy:
+      return "noisy";
+    case PerceptionSpec::Mode::Learned:
+      return "learned";
+  }
+  return "noisy";
 }
 
 Result<PerceptionSpec::Mode> parse_perception_mode(std::string_view name) {
   if (name == "oracle") return PerceptionSpec::Mode::Oracle;
   if (name == "noisy") return PerceptionSpec::Mode::Noisy;
-  return Error{"perception mode", "unknown mode '" + std::string(name) + "' (use oracle or noisy)"};
+  if (name == "learned") return PerceptionSpec::Mode::Learned;
+  return Error{"perception mode",
+               "unknown mode '" + std::string(name) + "' (use oracle, noisy or learned)"};
+}
+
+std::string_view modality_name(PerceptionSpec::Modality modality) {
+  return modality == PerceptionSpec::Modality::Rgb ? "rgb" : "rgbd";
+}
+
+Result<PerceptionSpec::Modality> parse_modality(std::string_view name) {
+  if (name == "rgb") return PerceptionSpec::Modality::Rgb;
+  if (name == "rgbd") return PerceptionSpec::Modality::Rgbd;
+  return Error{"modality", "unknown modality '" + std::string(name) + "' (use rgb or rgbd)"};
+}
+
+std::string perception_input_name(const PerceptionSpec& spec) {
+  if (spec.mode != PerceptionSpec::Mode::Learned) return "RGB-D + exact ids";
+  return spec.modality == PerceptionSpec::Modality::Rgb ? "RGB" : "RGB-D";
 }
 
 namespace {

@@ -20,6 +20,10 @@ Json agent_config_to_json(const AgentConfig& c) {
             {"matcher", c.oracle_matcher ? "oracle" : "learned"},
             {"train_instructions",
              c.train_instructions.empty() ? "assets/demands.json:seen" : c.train_instructions}};
+  if (p.mode == PerceptionSpec::Mode::Learned) {
+    j["modality"] = std::string(modality_name(p.modality));
+    if (!p.detector_dir.empty()) j["detector"] = p.detector_dir;
+  }
   if (any_model_role(c.model_backend, c.reasoner))
     j["model_backend"] = model_backend_to_json(c.model_backend);
   return j;
@@ -49,6 +53,12 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
       if (!mode) v->fail(mode.error().what);
       c.perception.mode = *mode;
     }
+    if (auto v = j.get("modality")) {
+      auto m = parse_modality(v->str());
+      if (!m) v->fail(m.error().what);
+      c.perception.modality = *m;
+    }
+    if (auto v = j.get("detector")) c.perception.detector_dir = v->str();
     if (auto r = j.get("perception_rates")) {
       if (auto v = r->get("min_pixels")) c.perception.min_pixels = int(v->number_in(0, 1e6));
       if (auto v = r->get("far_m")) c.perception.far_m = v->number_in(0, 100);

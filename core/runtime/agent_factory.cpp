@@ -27,7 +27,7 @@ Result<std::shared_ptr<const DemandMatcher>> shared_matcher(const std::string& t
 
 Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const AgentContext& ctx) {
   if (config.agent == "random") {
-    if (auto ok = validate(config.perception); !ok) return ok.error();
+    if (auto ok = Perception::create(config.perception); !ok) return ok.error();
     return std::unique_ptr<Agent>(std::make_unique<RandomAgent>(config.perception));
   }
   if (config.agent == "oracle") {
@@ -37,7 +37,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   if (config.agent != "cogddn")
     return Error{"agent", "unknown agent \"" + config.agent + "\" (cogddn, random, oracle)"};
   if (auto ok = validate(config.model_backend, config.reasoner); !ok) return ok.error();
-  if (auto ok = validate(config.perception); !ok) return ok.error();
+  if (auto ok = Perception::create(config.perception); !ok) return ok.error();
   auto matcher = shared_matcher(config.train_instructions);
   if (!matcher) return matcher.error();
   CogDdnSpec spec;

@@ -64,8 +64,14 @@ void draw_setup_panel(ViewModel& vm) {
   name_combo("agent", a.agent, kAgentNames);
   name_combo("backend", a.reasoner, kReasonerNames);
   int perception = int(a.perception.mode);
-  ImGui::Combo("perception", &perception, "oracle\0noisy\0");
+  // learned: the detector trained on this simulator's frames (docs/perception.md)
+  ImGui::Combo("perception", &perception, "oracle\0noisy\0learned\0");
   a.perception.mode = core::PerceptionSpec::Mode(perception);
+  if (a.perception.mode == core::PerceptionSpec::Mode::Learned) {
+    int modality = int(a.perception.modality);
+    ImGui::Combo("modality", &modality, "rgb (image only)\0rgbd (image + depth)\0");
+    a.perception.modality = core::PerceptionSpec::Modality(modality);
+  }
   int memory = int(a.memory);
   ImGui::Combo("memory", &memory, "short\0map\0");
   a.memory = core::MemoryMode(memory);

@@ -315,7 +315,7 @@ TEST(PerceptionSpec, ModesParseByName) {
   EXPECT_EQ(*parse_perception_mode("noisy"), PerceptionSpec::Mode::Noisy);
   auto bad = parse_perception_mode("perfect");
   ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().what.find("oracle or noisy"), std::string::npos);
+  EXPECT_NE(bad.error().what.find("oracle, noisy or learned"), std::string::npos);
   EXPECT_EQ(perception_mode_name(PerceptionSpec::Mode::Oracle), "oracle");
 }
 

@@ -204,6 +204,7 @@ async function createRun(ev) {
     matcher: $('#nr-matcher').value,
     reflection: $('#nr-reflection').checked,
   };
+  if (body.config.perception === 'learned') body.config.modality = $('#nr-modality').value;
   $('#nr-error').textContent = '';
   $('#nr-submit').disabled = true;
   $('#nr-submit').textContent = 'Creating…';
@@ -711,6 +712,7 @@ const evals = {
         kb_use: $('#ev-kb-use').value, reflection: $('#ev-reflection').checked,
       },
     };
+    if (body.agent.perception === 'learned') body.agent.modality = $('#ev-modality').value;
     if ($('#ev-primitives').checked) body.primitives = true;
     if ($('#ev-label').value.trim()) body.label = $('#ev-label').value.trim();
     $('#ev-error').textContent = '';

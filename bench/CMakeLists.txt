@@ -13,3 +13,6 @@ target_link_libraries(http_bench PRIVATE cogddn_web)
 find_package(GTest REQUIRED)
 target_link_libraries(load_bench PRIVATE cogddn_web GTest::gtest)
 target_include_directories(load_bench PRIVATE ${PROJECT_SOURCE_DIR})
+# The learned detector's benchmark pins OpenCV's thread count (one core).
+target_include_directories(perception_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(perception_bench PRIVATE ${OpenCV_LIBS})

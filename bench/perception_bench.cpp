@@ -1,6 +1,9 @@
 // 3D robot perception and the free-space profile on a 300x300 frame of a furnished room:
-// ~15 objects (furniture near and far, small things on the floor), two walls, a door.
+// ~15 objects (furniture near and far, small things on the floor), two walls, a door; the
+// learned detector (the shipped weights) on the same frame.
 #include <benchmark/benchmark.h>
+
+#include <opencv2/core/utility.hpp>
 
 #include "core/perception/free_space.h"
 #include "core/perception/perception.h"
@@ -70,6 +73,30 @@ void BM_DetectNoisy(benchmark::State& state) {
   run_detect(state, core::PerceptionSpec::Mode::Noisy);
 }
 
+// The shipped detector on one core (OpenCV's dnn): resize to 192x192, the net, decoding.
+void run_learned(benchmark::State& state, core::PerceptionSpec::Modality modality) {
+  cv::setNumThreads(1);
+  core::PerceptionSpec spec;
+  spec.mode = core::PerceptionSpec::Mode::Learned;
+  spec.modality = modality;
+  const core::Perception perception(spec);
+  const core::Observation& obs = room_view();
+  size_t detections = 0;
+  for (auto _ : state) {
+    auto p = perception.perceive(obs, 0);
+    detections += p.detections.size();
+    benchmark::DoNotOptimize(p.detections.data());
+  }
+  state.counters["detections"] = double(detections) / double(state.iterations());
+}
+
+void BM_DetectLearnedRgb(benchmark::State& state) {
+  run_learned(state, core::PerceptionSpec::Modality::Rgb);
+}
+void BM_DetectLearnedRgbd(benchmark::State& state) {
+  run_learned(state, core::PerceptionSpec::Modality::Rgbd);
+}
+
 void BM_FreeSpaceProfile(benchmark::State& state) {
   const core::Observation& obs = room_view();
   for (auto _ : state) {
@@ -80,6 +107,8 @@ void BM_FreeSpaceProfile(benchmark::State& state) {
 
 BENCHMARK(BM_DetectOracle)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DetectNoisy)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DetectLearnedRgb)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectLearnedRgbd)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FreeSpaceProfile)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,6 +1,7 @@
 // One closed-loop step of the builtin CogDDN agent (render, perceive, match, decide, act),
-// and whole episodes, in generated 4-room houses. DESIGN.md's goal: a step under 15 ms
-// median; 500 episodes under 10 minutes on 2 cores.
+// with noisy perception (/0) and learned from RGB (/1), and whole episodes, in generated
+// 4-room houses. DESIGN.md's goal: a step under 15 ms median (learned: 20 ms); 500 episodes
+// under 10 minutes on 2 cores.
 //   ./build/bench/step_bench --benchmark_filter=Step
 //   COGDDN_BENCH_EPISODES=40 ./build/bench/step_bench --benchmark_filter=Episodes
 #include <benchmark/benchmark.h>
@@ -90,10 +91,12 @@ std::optional<sim::RunRequest> draw_episode(uint64_t seed, sim::World& world) {
   return std::nullopt;
 }
 
+// range(0): 0 = noisy perception (the default), 1 = learned from RGB (the shipped detector).
 void BM_Step(benchmark::State& state) {
   sim::World world;
   auto req = draw_episode(7, world);
   if (!req) return state.SkipWithError("no episode");
+  if (state.range(0) == 1) req->agent.perception.mode = core::PerceptionSpec::Mode::Learned;
   auto prepared = factory()->prepare_in(world, *req, sim::KbBinding::none());
   if (!prepared) return state.SkipWithError(prepared.error().message().c_str());
   core::Environment& env = *prepared->parts.env;
@@ -103,14 +106,19 @@ void BM_Step(benchmark::State& state) {
   int steps = 0;
   for (auto _ : state) {
     const core::Observation obs = env.observe();
-    core::StepRecord rec = agent.decide(obs);
+    core::StepRecord rec = agent.decide(core::restrict_observation(obs, agent.access()));
     const core::Action a = rec.action.value_or(core::Action::RotateRight);
     const core::ActResult r = env.act(a == core::Action::Done ? core::Action::RotateRight : a);
     agent.observe_result(rec, r);
     if (++steps % 100 == 0) env.reset(*req->start), agent.reset(req->demand, 1);
   }
 }
-BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Step)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 void BM_Episodes(benchmark::State& state) {
   const char* n_env = std::getenv("COGDDN_BENCH_EPISODES");

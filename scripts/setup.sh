@@ -19,7 +19,7 @@ test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libimgui-dev libglfw3-dev
   xvfb xauth xdotool chromium nodejs clang-format-14 python3-venv python3-wheel
-  slurm-wlm munge
+  slurm-wlm munge libtorch-dev
 )
 
 only_main=0

@@ -109,6 +109,7 @@ cogddn_test_binary(cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 target_compile_definitions(cli_tests PRIVATE COGDDN_EXE="$<TARGET_FILE:cogddn>"
                            COGDDN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests cogddn)
+target_link_libraries(cli_tests PRIVATE cogddn_core)
 
 # The learned detector's training tool, where libtorch is present (train/CMakeLists.txt).
 if(TARGET cogddn_train)

@@ -30,8 +30,9 @@ void DetectionTracker::assign(std::vector<Detection>& detections, const Pose& po
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.distance_m != b.distance_m ? a.distance_m < b.distance_m
-                                        : std::tie(a.detection, a.track) < std::tie(b.detection, b.track);
+    return a.distance_m != b.distance_m
+               ? a.distance_m < b.distance_m
+               : std::tie(a.detection, a.track) < std::tie(b.detection, b.track);
   });
   std::vector<bool> detection_done(detections.size(), false), track_done(tracks_.size(), false);
   for (const Pair& p : pairs) {

@@ -15,9 +15,9 @@
 namespace cogddn::core {
 
 struct TrackGate {
-  double base_m = 0.5;             // the gate at the camera
-  double per_metre = 0.15;         // and its growth with the detection's distance
-  double position_smoothing = 0.5; // a matched track moves this share toward the detection
+  double base_m = 0.5;              // the gate at the camera
+  double per_metre = 0.15;          // and its growth with the detection's distance
+  double position_smoothing = 0.5;  // a matched track moves this share toward the detection
 };
 
 class DetectionTracker {

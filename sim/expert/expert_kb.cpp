@@ -108,8 +108,9 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
     for (size_t step = 0; step < actions.size(); ++step) {
       const core::Observation obs = (*env)->observe();
       const core::Action a = actions[step];
-      const auto dets =
-          perception.detect(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step));
+      const core::Percept percept =
+          perception.perceive(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step));
+      const std::vector<core::Detection>& dets = percept.detections;
       // the nearest detection of a goal category is the target the expert heads for
       const core::Detection* target = nullptr;
       for (const core::Detection& d : dets)
@@ -118,8 +119,11 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
             (!target || d.distance_m < target->distance_m))
           target = &d;
       if (target && obs.frame) {
+        // What the agent will compare against: the network's free floor for learned rgb.
         const core::FreeSpaceProfile fs =
-            core::free_space_profile(*obs.frame, obs.pose.horizon_deg, obs.camera_height_m);
+            percept.free_space
+                ? *percept.free_space
+                : core::free_space_profile(*obs.frame, obs.pose.horizon_deg, obs.camera_height_m);
         const core::TargetEstimate t = core::target_from_detection(*target, obs.camera_height_m);
         const core::Annotation note = core::annotate_expert_step(t, fs, a);
         core::KbEntry e;

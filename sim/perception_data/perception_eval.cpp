@@ -33,8 +33,11 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
     if (!made) return made.error().within(m.name);
     modes.back().emplace(std::move(made).value());
   }
-  std::vector<core::DetectionTally> tallies;
-  for (size_t m = 0; m < modes.size(); ++m) tallies.emplace_back(spec.min_pixels);
+  std::vector<core::DetectionTally> tallies, operating;
+  for (size_t m = 0; m < modes.size(); ++m) {
+    tallies.emplace_back(spec.min_pixels);
+    operating.emplace_back(spec.min_pixels);
+  }
   long frames = 0;
   std::set<std::string> houses;
   auto walked = walk_frames(
@@ -44,10 +47,17 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
         for (size_t m = 0; m < modes.size(); ++m) {
           const uint64_t key = core::derive_seed(spec.frames.seed, uint64_t(frames));
           if (detectors[m]) {
+            // AP from every detection down to a low score; recall, false positives and 3D
+            // errors at the model's operating point, the detections the agent acts on.
             core::DecodedFrame d =
                 detectors[m]->detect(*obs.frame, obs.pose.horizon_deg, kLearnedApThreshold);
+            const double threshold = detectors[m]->model().score_threshold;
+            std::vector<core::Detection> kept;
+            for (const core::Detection& det : d.detections)
+              if (det.score >= threshold) kept.push_back(det);
             tallies[m].add_frame(truth.objects, std::move(d.detections), truth.free_floor_m,
                                  d.free_m);
+            operating[m].add_frame(truth.objects, std::move(kept), truth.free_floor_m, d.free_m);
             continue;
           }
           // Both built-in modes take free space from exact depth, as the labels do: no error.
@@ -66,7 +76,16 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
                     {"image_px", spec.frames.image_px},
                     {"min_pixels", spec.min_pixels},
                     {"modes", core::Json::object()}};
-  for (size_t m = 0; m < modes.size(); ++m) out["modes"][spec.modes[m].name] = tallies[m].json();
+  for (size_t m = 0; m < modes.size(); ++m) {
+    core::Json figures = tallies[m].json();
+    if (detectors[m]) {
+      core::Json all = std::move(figures);
+      figures = operating[m].json();
+      for (const char* key : {"mean_ap50", "categories", "ap50"}) figures[key] = all[key];
+      figures["score_threshold"] = detectors[m]->model().score_threshold;
+    }
+    out["modes"][spec.modes[m].name] = std::move(figures);
+  }
   out["mean_ap50"] = out["modes"][spec.modes.front().name]["mean_ap50"];
   return out;
 }

@@ -5,8 +5,10 @@
 // distance, false positives per frame, the 3D centre error of the true positives by
 // distance, and the free-space error by distance (0 for the built-in modes, which read exact
 // depth as the labels do). Modes without scores (oracle, noisy) rank their detections by
-// visible pixels; the learned detector ranks by its scores and predicts the free floor from
-// RGB (its free-space error is measured).
+// visible pixels; the learned detector ranks by its scores (AP counts every detection down
+// to a score of 0.05; recall, false positives and 3D errors are those at the model card's
+// operating threshold, what the agent acts on) and predicts the free floor from RGB (its
+// free-space error is measured).
 #pragma once
 
 #include <memory>

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include "core/common/json_view.h"
 
 #include "tests/child_process.h"
 
@@ -104,6 +107,61 @@ TEST(Cli, ADemandNothingSatisfiesIsRefusedUnlessGoalsAreGiven) {
       run({"run", "--seed", "3", "--demand", "I want to fly to the moon", "--goals", "Television",
            "--primitives", "--max-steps", "2", "--quiet", "--out", out});
   EXPECT_EQ(with_goals.code, 0) << with_goals.output;
+  fs::remove_all(out);
+}
+
+TEST(LearnedPerception, RunsAnEpisodeFromRgbAloneWithTheShippedModel) {
+  const std::string out = fresh_out("learned");
+  const Outcome o = run({"run", "--seed", "7", "--demand", "I am thirsty", "--perception",
+                         "learned", "--max-steps", "8", "--quiet", "--out", out});
+  ASSERT_EQ(o.code, 0) << o.output;
+  // The shipped model was trained on this build's houses and category table: no warning.
+  EXPECT_EQ(o.output.find("warning"), std::string::npos) << o.output;
+  const std::string trace = test::read_file_text(out + "/trace.jsonl");
+  EXPECT_NE(trace.find("\"modality\":\"RGB (learned detector)\""), std::string::npos);
+  EXPECT_NE(trace.find("\"score\":"), std::string::npos) << "no scored detection in 8 steps";
+  fs::remove_all(out);
+}
+
+TEST(LearnedPerception, AFolderThatHoldsNoModelIsRefusedNamingWhatIsWrong) {
+  const std::string dir = fresh_out("bad-model");
+  expect_refused(run({"run", "--seed", "7", "--demand", "I am thirsty", "--perception", "learned",
+                      "--detector", dir}),
+                 "is not a folder");
+  fs::create_directories(dir);
+  for (const char* file : {"model.cfg", "model_card.json"})
+    fs::copy_file(fs::path(COGDDN_ASSETS_DIR) / "perception/detector" / file, fs::path(dir) / file);
+  {
+    // Half the shipped weights: the file ends inside a layer.
+    const std::string weights =
+        test::read_file_text(std::string(COGDDN_ASSETS_DIR) + "/perception/detector/model.weights");
+    std::ofstream(fs::path(dir) / "model.weights", std::ios::binary)
+        << weights.substr(0, weights.size() / 2);
+  }
+  expect_refused(run({"run", "--seed", "7", "--demand", "I am thirsty", "--perception", "learned",
+                      "--detector", dir}),
+                 "ends inside layer");
+  expect_refused(run({"run", "--seed", "7", "--demand", "I am thirsty", "--modality", "rgb"}),
+                 "--perception learned only");
+  fs::remove_all(dir);
+}
+
+// The committed check set: 200 frames of ten unseen houses rendered from the seed, on which
+// the shipped weights must score what their model card says (within 0.02).
+TEST(LearnedPerception, TheShippedWeightsScoreTheirModelCardsFigureOnTheCheckSet) {
+  auto card =
+      core::read_json_file(std::string(COGDDN_ASSETS_DIR) + "/perception/detector/model_card.json");
+  ASSERT_TRUE(card.ok()) << card.error().message();
+  const core::Json& check = (*card)["quality"]["check_set"];
+  const std::string out = fresh_out("check-set");
+  std::vector<std::string> args = {"perception", "eval", "--modes", "learned", "--out", out};
+  for (const core::Json& a : check["args"]) args.push_back(a.get<std::string>());
+  const Outcome o = run(args);
+  ASSERT_EQ(o.code, 0) << o.output;
+  auto figures = core::read_json_file(out + "/perception_eval.json");
+  ASSERT_TRUE(figures.ok()) << figures.error().message();
+  EXPECT_EQ((*figures)["frames"].get<int>(), check["frames"].get<int>());
+  EXPECT_NEAR((*figures)["mean_ap50"].get<double>(), check["mean_ap50"].get<double>(), 0.02);
   fs::remove_all(out);
 }
 

@@ -50,8 +50,9 @@ TEST(ObservationAccess, AnRgbAgentReceivesNoDepthAndNoInstanceIds) {
   PerceptionSpec rgbd = rgb;
   rgbd.modality = PerceptionSpec::Modality::Rgbd;
   PerceptionSpec noisy;
-  for (const auto& [spec, depth, ids] : {std::tuple{rgb, false, false}, std::tuple{rgbd, true, false},
-                                         std::tuple{noisy, true, true}}) {
+  for (const auto& [spec, depth, ids] :
+       {std::tuple{rgb, false, false}, std::tuple{rgbd, true, false},
+        std::tuple{noisy, true, true}}) {
     test::FakeEnvironment env(scene_with_a_mug());
     ProbeAgent agent(access_for(spec));
     EpisodeSpec episode;
@@ -97,7 +98,8 @@ TEST(DetectionTracker, KeepsAnObjectsIdAcrossFramesAndTurnsAndSeparatesOthers) {
 
   // A step closer with a little depth error: the same ids.
   const Pose closer{{0, 0.25}, 0, 0};
-  std::vector<Detection> second = {seen_at("Mug", {1.05, -0.8, 1.85}), seen_at("Mug", {0, -0.8, 1.7})};
+  std::vector<Detection> second = {seen_at("Mug", {1.05, -0.8, 1.85}),
+                                   seen_at("Mug", {0, -0.8, 1.7})};
   tracker.assign(second, closer, 1.5);
   EXPECT_EQ(second[0].instance_id, 2u);
   EXPECT_EQ(second[1].instance_id, 1u);

@@ -184,7 +184,7 @@ TEST(PerceptionEval, OracleScoresPerfectlyAndNoisyLosesWhatItsErrorModelDrops) {
   oracle.mode = core::PerceptionSpec::Mode::Oracle;
   noisy.far_miss_probability = 0.5;  // more misses than the default, so they show in 60 frames
   noisy.confusion_probability = 0.2;
-  spec.modes = {{"oracle", oracle}, {"noisy", noisy}};
+  spec.modes = {{"oracle", oracle, nullptr}, {"noisy", noisy, nullptr}};
   auto figures = evaluate_perception(spec);
   ASSERT_TRUE(figures.ok()) << figures.error().message();
   const core::Json& f = *figures;

@@ -56,9 +56,6 @@ Losses detector_losses(const HeadTensors& out, const Batch& batch) {
 
 // [SECTION] validation
 
-// Scores this low still count for AP, so it sees the whole precision-recall curve.
-constexpr double kApThreshold = 0.05;
-
 struct Validation {
   core::Json figures;
   double mean_ap50 = 0;
@@ -254,7 +251,7 @@ core::Result<core::Json> train_detector(const TrainSpec& spec) {
       ++batches;
       images_seen += uint64_t(spec.batch);
     }
-    last = score(model->net(), *val, val_heads(model, *val), categories, kApThreshold);
+    last = score(model->net(), *val, val_heads(model, *val), categories, core::kApScoreFloor);
     const double b = std::max(1, batches);
     const core::Json line = {{"epoch", epoch + 1},
                              {"images_seen", images_seen},
@@ -277,7 +274,7 @@ core::Result<core::Json> train_detector(const TrainSpec& spec) {
     if (auto ok = core::write_file_atomic(state_file, state.dump(1) + "\n"); !ok) return ok.error();
   }
   const std::vector<core::HeadMaps> final_heads = val_heads(model, *val);
-  last = score(model->net(), *val, final_heads, categories, kApThreshold);
+  last = score(model->net(), *val, final_heads, categories, core::kApScoreFloor);
   const double threshold = operating_threshold(model->net(), *val, final_heads, categories);
   const Validation at_threshold = score(model->net(), *val, final_heads, categories, threshold);
 

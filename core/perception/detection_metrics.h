@@ -14,6 +14,10 @@
 
 namespace cogddn::core {
 
+// A scored detector reports down to this score when measured: AP sees the whole
+// precision-recall curve.
+inline constexpr double kApScoreFloor = 0.05;
+
 class DetectionTally {
  public:
   explicit DetectionTally(int min_pixels = 50);

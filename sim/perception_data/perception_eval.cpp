@@ -15,9 +15,6 @@
 
 namespace cogddn::sim {
 
-// AP needs the whole precision-recall curve: the learned detector reports down to this score.
-constexpr double kLearnedApThreshold = 0.05;
-
 core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
   if (spec.modes.empty()) return core::Error{"modes", "name at least one perception mode"};
   std::vector<std::optional<core::Perception>> modes;
@@ -50,7 +47,7 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
             // AP from every detection down to a low score; recall, false positives and 3D
             // errors at the model's operating point, the detections the agent acts on.
             core::DecodedFrame d =
-                detectors[m]->detect(*obs.frame, obs.pose.horizon_deg, kLearnedApThreshold);
+                detectors[m]->detect(*obs.frame, obs.pose.horizon_deg, core::kApScoreFloor);
             const double threshold = detectors[m]->model().score_threshold;
             std::vector<core::Detection> kept;
             for (const core::Detection& det : d.detections)

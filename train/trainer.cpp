@@ -162,9 +162,9 @@ core::Status write_model(TorchDetector& model, const TrainSpec& spec, const core
   return core::write_file_atomic(spec.out_dir + "/model_card.json", card.dump(1) + "\n");
 }
 
-// [SECTION] the loop
-
 }  // namespace
+
+// [SECTION] the loop
 
 core::Result<core::Json> train_detector(const TrainSpec& spec) {
   if (spec.epochs < 1) return core::Error{"--epochs", "must be at least 1"};
@@ -188,6 +188,10 @@ core::Result<core::Json> train_detector(const TrainSpec& spec) {
                          "its category " + std::to_string(i) + " is \"" + train->categories[i] +
                              "\", this build's table says otherwise: regenerate the dataset"};
 
+  // The encoder halves the frame five times and the free-floor head spans the last grid.
+  if (train->image_px % 32 != 0)
+    return core::Error{spec.dataset_dir, "frames are " + std::to_string(train->image_px) +
+                                             " px; the net needs a multiple of 32 (--size 192)"};
   TorchDetector model(core::make_detector_net(int(categories.size()), spec.width, train->image_px));
   torch::optim::Adam optimizer(model->parameters(),
                                torch::optim::AdamOptions(spec.learning_rate).weight_decay(1e-5));

@@ -1,7 +1,7 @@
 #include "cli/agent_flags.h"
 
 #include "cli/commands.h"
-#include "core/perception/perception.h"
+#include "sim/perception_data/detector_check.h"
 
 namespace cogddn::cli {
 
@@ -58,6 +58,16 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
   return f;
 }
 
+std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::string& dir,
+                                                                  bool hidden_objects) {
+  auto checked = sim::load_checked_detector(dir, hidden_objects);
+  if (!checked) throw CommandError{"--detector: " + checked.error().message()};
+  for (const std::string& d : checked->differences)
+    std::fprintf(stderr, "warning: the detector in %s was trained on other data: %s\n",
+                 checked->model->dir.c_str(), d.c_str());
+  return checked->model;
+}
+
 core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   core::AgentConfig c;
   c.agent = f.agent;
@@ -88,9 +98,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
     throw CommandError{"--modality and --detector apply to --perception learned only"};
   if (!f.modality.empty()) c.perception.modality = *core::parse_modality(f.modality);
   c.perception.detector_dir = f.detector;
-  if (*mode == core::PerceptionSpec::Mode::Learned)
-    if (auto ok = core::Perception::create(c.perception); !ok)
-      throw CommandError{"--detector: " + ok.error().message()};
+  if (*mode == core::PerceptionSpec::Mode::Learned) load_detector_or_throw(f.detector);
   c.memory = *core::parse_memory_mode(f.memory);
   c.kb_use = *core::parse_kb_use(f.kb_use);
   c.reflection = !f.no_reflection;

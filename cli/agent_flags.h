@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "core/perception/learned_detector.h"
 #include "core/runtime/agent_config.h"
 
 namespace cogddn::cli {
@@ -29,6 +30,12 @@ struct AgentFlags {
 
 // Registers the flags on `cmd`; the returned object is filled when the command parses.
 std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd);
+// The learned detector in `dir` ("" = the shipped one), checked against this build: what it
+// was trained on and this build differ in goes to stderr as warnings; throws CommandError when
+// it does not load. `hidden_objects` false runs generator version 1's houses.
+std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::string& dir,
+                                                                  bool hidden_objects = true);
+
 // Turns parsed flags into a config; throws CommandError with the flag's name on bad values.
 core::AgentConfig agent_config_from_flags(const AgentFlags& flags);
 

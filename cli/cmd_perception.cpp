@@ -11,10 +11,10 @@
 #include <memory>
 #include <tuple>
 
+#include "cli/agent_flags.h"
 #include "cli/commands.h"
 #include "core/common/file_write.h"
 #include "sim/perception_data/dataset.h"
-#include "sim/perception_data/detector_check.h"
 #include "sim/perception_data/perception_eval.h"
 
 namespace cogddn::cli {
@@ -33,18 +33,6 @@ struct DatasetOptions {
   bool hidden_objects = true;
   std::string out;
 };
-
-// The learned detector in `dir` ("" = the shipped one); what it was trained on and this
-// build differ in goes to stderr.
-std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::string& dir,
-                                                                  bool hidden_objects) {
-  auto checked = sim::load_checked_detector(dir, hidden_objects);
-  if (!checked) throw CommandError{"--detector: " + checked.error().message()};
-  for (const std::string& d : checked->differences)
-    std::fprintf(stderr, "warning: the detector in %s was trained on other data: %s\n",
-                 checked->model->dir.c_str(), d.c_str());
-  return checked->model;
-}
 
 struct EvalOptions {
   std::string scenes = "gen:100000-100019";

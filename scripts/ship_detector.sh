@@ -7,7 +7,7 @@
 #   scripts/ship_detector.sh             # from scratch
 #   scripts/ship_detector.sh --resume    # continue the training where it stopped
 #   nohup scripts/ship_detector.sh > data/detector.log 2>&1 &   # in the background
-#   RECIPE=dev scripts/ship_detector.sh  # the development recipe (about 12 minutes), into
+#   RECIPE=dev scripts/ship_detector.sh  # the development recipe (6000 frames, 6 epochs), into
 #                                        # data/detector-dev/, nothing shipped
 #
 # Needs a built cogddn and cogddn-perception-train (scripts/build.sh with libtorch-dev).

@@ -7,17 +7,17 @@ namespace cogddn::train {
 
 namespace {
 
-std::vector<float> to_vector(const torch::Tensor& t) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  return {c.data_ptr<float>(), c.data_ptr<float>() + c.numel()};
-}
-
 void copy_into(torch::Tensor& dst, const std::vector<float>& src) {
   torch::NoGradGuard no_grad;
   dst.copy_(torch::from_blob(const_cast<float*>(src.data()), dst.sizes(), torch::kFloat32));
 }
 
 }  // namespace
+
+std::vector<float> tensor_values(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return {c.data_ptr<float>(), c.data_ptr<float>() + c.numel()};
+}
 
 TorchDetectorImpl::TorchDetectorImpl(core::DetectorNetSpec net) : net_(std::move(net)) {
   const std::vector<int> channels = core::layer_channels(net_);
@@ -79,14 +79,14 @@ std::vector<core::ConvParams> TorchDetectorImpl::export_convs() {
   for (size_t i = 0; i < net_.layers.size(); ++i) {
     if (net_.layers[i].kind != core::NetLayer::Kind::Conv) continue;
     core::ConvParams p;
-    p.weights = to_vector(convs_[i]->weight);
+    p.weights = tensor_values(convs_[i]->weight);
     if (net_.layers[i].batch_norm) {
-      p.biases = to_vector(norms_[i]->bias);
-      p.scales = to_vector(norms_[i]->weight);
-      p.mean = to_vector(norms_[i]->running_mean);
-      p.variance = to_vector(norms_[i]->running_var);
+      p.biases = tensor_values(norms_[i]->bias);
+      p.scales = tensor_values(norms_[i]->weight);
+      p.mean = tensor_values(norms_[i]->running_mean);
+      p.variance = tensor_values(norms_[i]->running_var);
     } else {
-      p.biases = to_vector(convs_[i]->bias);
+      p.biases = tensor_values(convs_[i]->bias);
     }
     out.push_back(std::move(p));
   }

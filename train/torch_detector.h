@@ -17,6 +17,9 @@ struct HeadTensors {
   torch::Tensor heatmap, regression, free;
 };
 
+// A tensor's values, detached, as float32 in row-major order.
+std::vector<float> tensor_values(const torch::Tensor& t);
+
 class TorchDetectorImpl : public torch::nn::Module {
  public:
   explicit TorchDetectorImpl(core::DetectorNetSpec net);

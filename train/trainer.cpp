@@ -61,11 +61,6 @@ struct Validation {
   double mean_ap50 = 0;
 };
 
-std::vector<float> tensor_values(const torch::Tensor& t) {
-  const torch::Tensor c = t.contiguous();
-  return {c.data_ptr<float>(), c.data_ptr<float>() + c.numel()};
-}
-
 // The val frames' raw head outputs, computed once and decoded at any threshold.
 std::vector<core::HeadMaps> val_heads(TorchDetector& model, const DetectorDataset& val) {
   torch::NoGradGuard no_grad;
@@ -126,9 +121,8 @@ double operating_threshold(const core::DetectorNetSpec& net, const DetectorDatas
 // [SECTION] checkpoints and the exported model
 
 std::string file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return core::sha256_hex(bytes);
+  auto bytes = core::read_text_file(path);
+  return bytes ? core::sha256_hex(*bytes) : "";
 }
 
 core::Status write_model(TorchDetector& model, const TrainSpec& spec, const core::Json& manifest,

@@ -4,24 +4,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 #include "core/catalog/category_table.h"
 
 namespace cogddn::core {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-Result<std::vector<unsigned char>> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, "cannot open"};
-  return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)),
-                                    std::istreambuf_iterator<char>());
-}
-
-}  // namespace
 
 Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::string& dir) {
   if (!fs::is_directory(dir))
@@ -55,15 +43,15 @@ Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::stri
   } catch (const std::exception& e) {
     return Error{card_path, e.what()};
   }
-  auto cfg = read_bytes(dir + "/model.cfg");
+  auto cfg = read_text_file(dir + "/model.cfg");
   if (!cfg) return cfg.error();
-  auto weights = read_bytes(dir + "/model.weights");
+  auto weights = read_text_file(dir + "/model.weights");
   if (!weights) return weights.error();
   // The weight file must fit the card's net exactly (read_darknet_weights checks the sizes).
   if (auto convs = read_darknet_weights(dir + "/model.weights", model->net); !convs)
     return convs.error();
-  model->cfg = std::move(cfg).value();
-  model->weights = std::move(weights).value();
+  model->cfg.assign(cfg->begin(), cfg->end());
+  model->weights.assign(weights->begin(), weights->end());
   return std::shared_ptr<const DetectorModel>(std::move(model));
 }
 

@@ -11,12 +11,13 @@
 #include "core/common/json_view.h"
 #include "core/env/frame.h"
 #include "core/perception/detection.h"
+#include "core/perception/detector_net.h"
 
 namespace cogddn::sim {
 
-// Free-floor bins per frame (the agent's own free-space resolution).
-inline constexpr int kFreeFloorBins = 9;
-inline constexpr double kFreeFloorMaxM = 5.0;
+// Free-floor bins per frame and their cap: what the detector's free-floor head predicts.
+inline constexpr int kFreeFloorBins = core::kFreeBins;
+inline constexpr double kFreeFloorMaxM = core::kFreeMaxM;
 
 struct FrameLabels {
   std::vector<core::Detection> objects;  // in ascending instance id order

@@ -146,6 +146,26 @@ TEST(LearnedPerception, AFolderThatHoldsNoModelIsRefusedNamingWhatIsWrong) {
   fs::remove_all(dir);
 }
 
+TEST(LearnedPerception, AModelTrainedOnOtherHousesRunsWithAWarningThatSaysWhatDiffers) {
+  const std::string dir = fresh_out("other-houses");
+  fs::create_directories(dir);
+  const fs::path shipped = fs::path(COGDDN_ASSETS_DIR) / "perception/detector";
+  for (const char* file : {"model.cfg", "model.weights"})
+    fs::copy_file(shipped / file, fs::path(dir) / file);
+  auto card = core::read_json_file((shipped / "model_card.json").string());
+  ASSERT_TRUE(card.ok()) << card.error().message();
+  (*card)["fingerprints"]["generator_version"] = 1;
+  std::ofstream(fs::path(dir) / "model_card.json") << card->dump();
+  const Outcome o =
+      run({"run", "--seed", "7", "--demand", "I am thirsty", "--perception", "learned",
+           "--detector", dir, "--max-steps", "2", "--quiet", "--out", dir + "/run"});
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("warning: the detector in " + dir), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("trained on houses of version 1, running version 2"), std::string::npos)
+      << o.output;
+  fs::remove_all(dir);
+}
+
 // The committed check set: 200 frames of ten unseen houses rendered from the seed, on which
 // the shipped weights must score what their model card says (within 0.02).
 TEST(LearnedPerception, TheShippedWeightsScoreTheirModelCardsFigureOnTheCheckSet) {

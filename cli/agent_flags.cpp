@@ -1,6 +1,7 @@
 #include "cli/agent_flags.h"
 
 #include "cli/commands.h"
+#include "core/perception/perception_rates.h"
 #include "sim/perception_data/detector_check.h"
 
 namespace cogddn::cli {
@@ -41,6 +42,9 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
       ->check(CLI::IsMember({"rgb", "rgbd"}));
   cmd.add_option("--detector", f->detector,
                  "learned perception's model folder (default: the one shipped in assets/)");
+  cmd.add_option("--perception-config", f->perception_config,
+                 "JSON file of noisy perception's rates, e.g. {\"miss_persistence\": 0.5}; the "
+                 "rest keep their defaults, fitted to the learned detector (docs/perception.md)");
   cmd.add_option("--memory", f->memory,
                  "short: recent actions only (the paper); map: plus a map of explored space")
       ->check(CLI::IsMember({"short", "map"}));
@@ -98,6 +102,14 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
     throw CommandError{"--modality and --detector apply to --perception learned only"};
   if (!f.modality.empty()) c.perception.modality = *core::parse_modality(f.modality);
   c.perception.detector_dir = f.detector;
+  if (!f.perception_config.empty()) {
+    if (*mode != core::PerceptionSpec::Mode::Noisy)
+      throw CommandError{
+          "--perception-config sets noisy perception's rates: use --perception noisy"};
+    auto spec = core::read_perception_config(f.perception_config, c.perception);
+    if (!spec) throw CommandError{"--perception-config: " + spec.error().message()};
+    c.perception = std::move(spec).value();
+  }
   if (*mode == core::PerceptionSpec::Mode::Learned) load_detector_or_throw(f.detector);
   c.memory = *core::parse_memory_mode(f.memory);
   c.kb_use = *core::parse_kb_use(f.kb_use);

@@ -18,8 +18,9 @@ struct AgentFlags {
   std::string model_cache;                   // a directory, "off", or "" (the command's default)
   std::string model_fallback;                // builtin | fail, "" = not given
   std::string perception = "noisy";
-  std::string modality;  // "" = rgb (learned only)
-  std::string detector;  // "" = the shipped model (learned only)
+  std::string modality;           // "" = rgb (learned only)
+  std::string detector;           // "" = the shipped model (learned only)
+  std::string perception_config;  // a JSON file of noisy's rates
   std::string memory = "short";
   std::string kb_use = "exploit";
   bool no_reflection = false;

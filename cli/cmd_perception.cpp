@@ -14,6 +14,7 @@
 #include "cli/agent_flags.h"
 #include "cli/commands.h"
 #include "core/common/file_write.h"
+#include "core/perception/perception_rates.h"
 #include "sim/perception_data/dataset.h"
 #include "sim/perception_data/perception_eval.h"
 
@@ -42,7 +43,8 @@ struct EvalOptions {
   bool primitives = false;
   bool hidden_objects = true;
   std::string modes = "noisy,oracle";
-  std::string detector;  // the learned mode's model folder ("" = the shipped one)
+  std::string detector;           // the learned mode's model folder ("" = the shipped one)
+  std::string perception_config;  // noisy's rates
   int min_pixels = 50;
   std::string out;
 };
@@ -92,6 +94,11 @@ void run_eval(const EvalOptions& o) {
       auto parsed = core::parse_perception_mode(name);
       if (!parsed) throw CommandError{"--modes: " + parsed.error().what + " or learned"};
       mode.spec.mode = *parsed;
+      if (*parsed == core::PerceptionSpec::Mode::Noisy && !o.perception_config.empty()) {
+        auto rates = core::read_perception_config(o.perception_config, mode.spec);
+        if (!rates) throw CommandError{"--perception-config: " + rates.error().message()};
+        mode.spec = std::move(rates).value();
+      }
     }
     spec.modes.push_back(std::move(mode));
   }
@@ -180,6 +187,8 @@ void add_perception_commands(CLI::App& app) {
       ->capture_default_str();
   ev->add_option("--detector", e->detector,
                  "The learned mode's model folder (default: the one shipped in assets/)");
+  ev->add_option("--perception-config", e->perception_config,
+                 "JSON file of the noisy mode's rates (the rest keep their defaults)");
   ev->add_option("--min-pixels", e->min_pixels, "Smaller objects are ignored")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();

@@ -84,6 +84,22 @@ step "CogDDN with exact detections, on the main rows' episodes"
 eval_into "$WORK/exact" --perception oracle --episodes-file "$WORK/main/episodes.json" \
   --kb "$kb" --label "CogDDN (builtin), exact detections" "${common[@]}"
 
+# Learned perception (the detector trained on this simulator's frames, docs/perception.md): its
+# own expert knowledge base, since retrieval uses only entries perceived as the run perceives.
+for modality in rgb rgbd; do
+  step "CogDDN with learned perception ($modality), on the main rows' episodes"
+  lkb="$WORK/expert_kb_learned_$modality.sqlite"
+  if [ ! -f "$lkb" ]; then
+    "$COGDDN" kb build --kb "$lkb.tmp" --episodes "$KB_EPISODES" --seed "$SEED" --scenes 0-199 \
+      --instructions "$DDN/instruction_train_check.json" --no-frames \
+      --perception learned --modality "$modality"
+    mv "$lkb.tmp" "$lkb"
+  fi
+  eval_into "$WORK/learned-$modality" --perception learned --modality "$modality" \
+    --episodes-file "$WORK/main/episodes.json" --kb "$lkb" \
+    --label "CogDDN (builtin), learned detector ($modality)" "${common[@]}"
+done
+
 step "ablations: $ABLATION_EPISODES episodes per cell"
 if [ -f "$WORK/ablations/table.json" ] && [ ${#resume[@]} -eq 0 ]; then echo "$WORK/ablations: done"; else
   "$COGDDN" eval --table --rows cogddn,no-kb,exploit-sequences,no-reflection,memory-map,oracle-matcher \

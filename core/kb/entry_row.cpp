@@ -27,7 +27,8 @@ constexpr const char* kContentNames[kEntryContentColumnCount] = {"source",
                                                                  "done_box",
                                                                  "tags",
                                                                  "episode_id",
-                                                                 "episode_step"};
+                                                                 "episode_step",
+                                                                 "perception"};
 
 constexpr int kFreeAheadBlobBytes = kFreeAheadBins * 4;
 
@@ -138,6 +139,7 @@ void bind_entry_content(SqliteStatement& stmt, const KbEntry& e, int p) {
   stmt.bind(p + 15, std::string_view(string_list_json(e.tags).dump()));
   stmt.bind(p + 16, std::string_view(e.episode_id));
   stmt.bind(p + 17, int64_t(e.step));
+  stmt.bind(p + 18, std::string_view(s.perception));
 }
 
 KbResult<KbEntry> read_entry_row(const SqliteStatement& stmt) {
@@ -195,6 +197,7 @@ KbResult<KbEntry> read_entry_row(const SqliteStatement& stmt) {
     e.tags = parse_string_list(stmt.column_text(19), "tags");
     e.episode_id = stmt.column_text(20);
     e.step = int(stmt.column_int(21));
+    s.perception = stmt.column_text(22);
   } catch (const JsonError& err) {
     return KbError{KbErrorKind::Io, "entry " + std::to_string(e.id) + ": " + err.path, err.what(),
                    0};

@@ -18,7 +18,7 @@ const std::string& entry_content_columns();
 std::string entry_content_assignments(int first_param);
 // "?N, ..." for an INSERT, starting at `first_param`.
 std::string entry_content_placeholders(int first_param);
-inline constexpr int kEntryContentColumnCount = 18;
+inline constexpr int kEntryContentColumnCount = 19;
 
 // Binds the content columns to parameters first_param .. first_param + 17.
 void bind_entry_content(SqliteStatement& stmt, const KbEntry& entry, int first_param);

@@ -60,7 +60,8 @@ const std::vector<int>& weighed_features_of(KbProcess process) {
 void RetrievalIndex::upsert(std::shared_ptr<const KbEntry> entry) {
   const KbProcess process = entry->situation.process;
   erase(entry->id);
-  Bucket& bucket = buckets_[int(process)];
+  BucketKey key{process, entry->situation.perception};
+  Bucket& bucket = buckets_[key];
   const SituationFeatures f = weighted_situation_features(entry->situation, process);
   const size_t at = bucket.entries.size();
   for (int d = 0; d < kSituationFeatureDims; ++d) {
@@ -68,12 +69,12 @@ void RetrievalIndex::upsert(std::shared_ptr<const KbEntry> entry) {
     if (at == column.size()) column.resize(column.size() + kScanBlock, 0.0f);
     column[at] = f[size_t(d)];
   }
-  slots_[entry->id] = Slot{int(process), at};
+  slots_[entry->id] = Slot{std::move(key), at};
   bucket.entries.push_back(std::move(entry));
 }
 
-void RetrievalIndex::remove_slot(Slot slot) {
-  Bucket& bucket = buckets_[size_t(slot.bucket)];
+void RetrievalIndex::remove_slot(const Slot& slot) {
+  Bucket& bucket = buckets_.at(slot.bucket);
   const size_t last = bucket.entries.size() - 1;
   if (slot.index != last) {
     // Move the last entry into the hole; order inside a bucket carries no meaning.
@@ -86,23 +87,37 @@ void RetrievalIndex::remove_slot(Slot slot) {
     column[last] = 0.0f;
     if (last % kScanBlock == 0) column.resize(last);
   }
+  if (bucket.entries.empty()) buckets_.erase(slot.bucket);
 }
 
 bool RetrievalIndex::erase(int64_t id) {
   auto it = slots_.find(id);
   if (it == slots_.end()) return false;
-  const Slot slot = it->second;
+  const Slot slot = std::move(it->second);
   slots_.erase(it);
   remove_slot(slot);
   return true;
 }
 
+size_t RetrievalIndex::size(KbProcess process) const {
+  size_t n = 0;
+  for (const auto& [key, bucket] : buckets_)
+    if (key.first == process) n += bucket.entries.size();
+  return n;
+}
+
 std::vector<KbMatch> RetrievalIndex::nearest(const Situation& query, int k) const {
   const KbProcess process = query.process;
   if (k <= 0) return {};
-  const Bucket& bucket = buckets_[size_t(process)];
-  const size_t n = bucket.entries.size();
-  const size_t keep = std::min(size_t(k), n);
+  std::vector<const Bucket*> scanned;
+  size_t n_all = 0;
+  for (const auto& [key, bucket] : buckets_)
+    if (key.first == process &&
+        (query.perception.empty() || key.second.empty() || key.second == query.perception)) {
+      scanned.push_back(&bucket);
+      n_all += bucket.entries.size();
+    }
+  const size_t keep = std::min(size_t(k), n_all);
   if (keep == 0) return {};
   const SituationFeatures q = weighted_situation_features(query, process);
   const std::vector<int>& features = weighed_features_of(process);
@@ -110,55 +125,57 @@ std::vector<KbMatch> RetrievalIndex::nearest(const Situation& query, int k) cons
   // The best `keep` so far, sorted by (squared distance, id); candidates enter by insertion.
   std::vector<float> best_d(keep, std::numeric_limits<float>::infinity());
   std::vector<int64_t> best_id(keep, std::numeric_limits<int64_t>::max());
-  std::vector<size_t> best_slot(keep, 0);
+  std::vector<const std::shared_ptr<const KbEntry>*> best_entry(keep, nullptr);
   float partial[kScanBlock];
-  for (size_t start = 0; start < n; start += kScanBlock) {
-    const size_t m = std::min(kScanBlock, n - start);
-    std::fill_n(partial, kScanBlock, 0.0f);
-    bool pruned = false;
-    for (size_t c = 0; c < features.size() && !pruned; ++c) {
-      const int f = features[c];
-      accumulate_block(partial, bucket.columns[size_t(f)].data() + start, q[size_t(f)]);
-      for (size_t check : kPruneChecks)
-        if (c + 1 == check && c + 1 < features.size())
-          pruned = block_exceeds(partial, best_d[keep - 1]);
-    }
-    if (pruned) continue;
-    for (size_t j = 0; j < m; ++j) {
-      const float d = partial[j];
-      if (d > best_d[keep - 1]) continue;
-      const size_t i = start + j;
-      const int64_t id = bucket.entries[i]->id;
-      if (d == best_d[keep - 1] && id > best_id[keep - 1]) continue;
-      size_t at = keep - 1;
-      while (at > 0 && (d < best_d[at - 1] || (d == best_d[at - 1] && id < best_id[at - 1]))) {
-        best_d[at] = best_d[at - 1];
-        best_id[at] = best_id[at - 1];
-        best_slot[at] = best_slot[at - 1];
-        --at;
+  for (const Bucket* bucket : scanned) {
+    const size_t n = bucket->entries.size();
+    for (size_t start = 0; start < n; start += kScanBlock) {
+      const size_t m = std::min(kScanBlock, n - start);
+      std::fill_n(partial, kScanBlock, 0.0f);
+      bool pruned = false;
+      for (size_t c = 0; c < features.size() && !pruned; ++c) {
+        const int f = features[c];
+        accumulate_block(partial, bucket->columns[size_t(f)].data() + start, q[size_t(f)]);
+        for (size_t check : kPruneChecks)
+          if (c + 1 == check && c + 1 < features.size())
+            pruned = block_exceeds(partial, best_d[keep - 1]);
       }
-      best_d[at] = d;
-      best_id[at] = id;
-      best_slot[at] = i;
+      if (pruned) continue;
+      for (size_t j = 0; j < m; ++j) {
+        const float d = partial[j];
+        if (d > best_d[keep - 1]) continue;
+        const std::shared_ptr<const KbEntry>& entry = bucket->entries[start + j];
+        const int64_t id = entry->id;
+        if (d == best_d[keep - 1] && id > best_id[keep - 1]) continue;
+        size_t at = keep - 1;
+        while (at > 0 && (d < best_d[at - 1] || (d == best_d[at - 1] && id < best_id[at - 1]))) {
+          best_d[at] = best_d[at - 1];
+          best_id[at] = best_id[at - 1];
+          best_entry[at] = best_entry[at - 1];
+          --at;
+        }
+        best_d[at] = d;
+        best_id[at] = id;
+        best_entry[at] = &entry;
+      }
     }
   }
   std::vector<KbMatch> out;
   out.reserve(keep);
-  for (size_t j = 0; j < keep; ++j)
-    out.push_back({bucket.entries[best_slot[j]], std::sqrt(double(best_d[j]))});
+  for (size_t j = 0; j < keep; ++j) out.push_back({*best_entry[j], std::sqrt(double(best_d[j]))});
   return out;
 }
 
 std::shared_ptr<const KbEntry> RetrievalIndex::find(int64_t id) const {
   auto it = slots_.find(id);
   if (it == slots_.end()) return nullptr;
-  return buckets_[size_t(it->second.bucket)].entries[it->second.index];
+  return buckets_.at(it->second.bucket).entries[it->second.index];
 }
 
 std::vector<std::shared_ptr<const KbEntry>> RetrievalIndex::entries() const {
   std::vector<std::shared_ptr<const KbEntry>> out;
   out.reserve(size());
-  for (const Bucket& b : buckets_) out.insert(out.end(), b.entries.begin(), b.entries.end());
+  for (const auto& [key, b] : buckets_) out.insert(out.end(), b.entries.begin(), b.entries.end());
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a->id < b->id; });
   return out;
 }

@@ -1,5 +1,6 @@
 // Top-k retrieval of past experiences by situation. RetrievalIndex is a plain value: an
-// exact brute-force scan over compact weighted features, one bucket per process, stored
+// exact brute-force scan over compact weighted features, one bucket per process and
+// perception input (situation.h), stored
 // feature-major (one float column per feature) so the scan vectorises over entries, skips
 // features a process does not weigh, and drops blocks of entries whose heaviest features
 // already put them out of the top k; bench/kb_bench.cpp measures it. KbRetriever
@@ -8,9 +9,12 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/kb/entry.h"
@@ -35,11 +39,13 @@ class RetrievalIndex {
   // Removes an id; false when it was not there.
   bool erase(int64_t id);
   // The k entries of the query's process nearest to it, nearest first, ties broken by the
-  // smaller id so the answer never depends on insertion order. Empty when k <= 0.
+  // smaller id so the answer never depends on insertion order. Only entries perceived as the
+  // query was, or of no stated perception, answer (all of them when the query states none).
+  // Empty when k <= 0.
   std::vector<KbMatch> nearest(const Situation& query, int k) const;
   std::shared_ptr<const KbEntry> find(int64_t id) const;
   size_t size() const { return slots_.size(); }
-  size_t size(KbProcess process) const { return buckets_[int(process)].entries.size(); }
+  size_t size(KbProcess process) const;
   // Every entry, by increasing id.
   std::vector<std::shared_ptr<const KbEntry>> entries() const;
 
@@ -49,13 +55,14 @@ class RetrievalIndex {
     std::array<std::vector<float>, kSituationFeatureDims> columns;
     std::vector<std::shared_ptr<const KbEntry>> entries;
   };
+  using BucketKey = std::pair<KbProcess, std::string>;  // process, perception
   struct Slot {
-    int bucket;
+    BucketKey bucket;
     size_t index;
   };
-  void remove_slot(Slot slot);
+  void remove_slot(const Slot& slot);
 
-  std::array<Bucket, kKbProcessCount> buckets_;
+  std::map<BucketKey, Bucket> buckets_;
   std::unordered_map<int64_t, Slot> slots_;
 };
 

@@ -70,12 +70,20 @@ INSERT INTO kb_meta (key, value)
 UPDATE kb_schema SET version = 2;
 )sql";
 
+// Version 2 -> 3: what each situation was perceived from. Entries of earlier versions were
+// made with oracle or noisy perception (the only kinds then), except a person's.
+constexpr const char* kMigrateV2ToV3 = R"sql(
+ALTER TABLE kb_entries ADD COLUMN perception TEXT NOT NULL DEFAULT '';
+UPDATE kb_entries SET perception = 'RGB-D + exact ids' WHERE source != 'user';
+UPDATE kb_schema SET version = 3;
+)sql";
+
 struct Migration {
   int from;
   const char* sql;
 };
 // kMigrations[i] takes version i + 1 to i + 2.
-constexpr Migration kMigrations[] = {{1, kMigrateV1ToV2}};
+constexpr Migration kMigrations[] = {{1, kMigrateV1ToV2}, {2, kMigrateV2ToV3}};
 static_assert(std::size(kMigrations) + 1 == size_t(kKbSchemaVersion));
 
 KbResult<int64_t> single_int(sqlite3* db, const char* sql, const std::string& where) {

@@ -15,7 +15,7 @@
 
 namespace cogddn::core {
 
-inline constexpr int kKbSchemaVersion = 2;
+inline constexpr int kKbSchemaVersion = 3;
 
 // The schema version of an open database; 0 when it holds no tables at all.
 // Invalid when it has tables but is not a knowledge base.

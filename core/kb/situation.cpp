@@ -105,13 +105,15 @@ Status validate_situation(const Situation& s) {
 Json situation_to_json(const Situation& s) {
   Json free = Json::array();
   for (float v : s.free_ahead_m) free.push_back(v);
-  return Json{{"process", std::string(kb_process_name(s.process))},
-              {"target_categories", s.target_categories},
-              {"target_bearing_deg", s.target_bearing_deg},
-              {"target_distance_m", s.target_distance_m},
-              {"free_ahead_m", std::move(free)},
-              {"obstacle_flag", s.obstacle_flag},
-              {"horizon_deg", s.horizon_deg}};
+  Json j{{"process", std::string(kb_process_name(s.process))},
+         {"target_categories", s.target_categories},
+         {"target_bearing_deg", s.target_bearing_deg},
+         {"target_distance_m", s.target_distance_m},
+         {"free_ahead_m", std::move(free)},
+         {"obstacle_flag", s.obstacle_flag},
+         {"horizon_deg", s.horizon_deg}};
+  if (!s.perception.empty()) j["perception"] = s.perception;
+  return j;
 }
 
 Result<Situation> situation_from_json(const JsonView& j) {
@@ -133,6 +135,7 @@ Result<Situation> situation_from_json(const JsonView& j) {
     }
     if (auto v = j.get("obstacle_flag")) s.obstacle_flag = v->boolean();
     if (auto v = j.get("horizon_deg")) s.horizon_deg = int(v->integer());
+    if (auto v = j.get("perception")) s.perception = v->str();
     const auto parsed = parse_kb_process(process_name);
     if (!parsed) process.fail("\"" + process_name + "\" is not \"explore\" or \"exploit\"");
     s.process = *parsed;

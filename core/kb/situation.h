@@ -1,7 +1,8 @@
 // The situation a knowledge-base entry was recorded in, and what retrieval compares.
 // The decision loop fills a Situation from perception and depth; the knowledge base turns
 // it into a fixed-length, normalised feature vector whose weighted Euclidean distance
-// ranks past experiences. Only situations of the same process are comparable.
+// ranks past experiences. Only situations of the same process, perceived from the same
+// input, are comparable.
 //
 // Features (index: value, normalisation):
 //   0      target bearing, degrees / 30 (one rotation step = 1), clamped to +-180 deg
@@ -46,6 +47,10 @@ struct Situation {
   std::array<float, kFreeAheadBins> free_ahead_m{};  // from depth, left to right, capped at 5 m
   bool obstacle_flag = false;                        // the last MoveAhead was blocked
   int horizon_deg = 0;
+  // What the features were perceived from, as records name it (perception_input_name:
+  // "RGB", "RGB-D", "RGB-D + exact ids"); "" = any (entries a person wrote). Retrieval
+  // compares only situations of the same perception, or either "".
+  std::string perception;
 
   bool operator==(const Situation&) const = default;
 };

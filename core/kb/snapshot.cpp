@@ -52,6 +52,7 @@ void hash_entry(Fnv1a& h, const KbEntry& e) {
   for (float f : s.free_ahead_m) h.f64(f);
   h.u64(s.obstacle_flag ? 1 : 0);
   h.u64(uint64_t(int64_t(s.horizon_deg)));
+  if (!s.perception.empty()) h.str(s.perception);  // so earlier fingerprints stay
   h.u64(e.target_position_m ? 1 : 0);
   if (e.target_position_m) {
     h.f64(e.target_position_m->x);

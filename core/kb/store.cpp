@@ -30,6 +30,13 @@ struct KbStore::Statements {
 
 namespace {
 
+// Parameter numbers after the content columns: insert binds ?1, ?2 then the content from ?3;
+// update binds ?1 then the content from ?2.
+constexpr int kInsertSeqParam = 3 + kEntryContentColumnCount;
+constexpr int kUpdateSeqParam = 2 + kEntryContentColumnCount;
+constexpr int kUpdateIdParam = kUpdateSeqParam + 1;
+constexpr int kUpdateRevisionParam = kUpdateSeqParam + 2;
+
 // Resets a statement when leaving scope: an un-reset SELECT would hold a read transaction
 // open, pinning the WAL and hiding other processes' commits from this connection.
 struct ResetOnExit {
@@ -120,14 +127,16 @@ KbStatus KbStore::prepare_statements() {
     std::string sql;
   };
   const std::string content = entry_content_columns();
+  const auto param = [](int n) { return "?" + std::to_string(n); };
+  const std::string rev = param(kUpdateRevisionParam);
   const Item items[] = {
       {&stmts_->insert, "INSERT INTO kb_entries (created_ms, updated_ms, revision, " + content +
                             ", change_seq) VALUES (?1, ?2, 1, " + entry_content_placeholders(3) +
-                            ", ?21)"},
-      {&stmts_->update,
-       "UPDATE kb_entries SET updated_ms = ?1, revision = revision + 1, " +
-           entry_content_assignments(2) +
-           ", change_seq = ?20 WHERE id = ?21 AND (?22 IS NULL OR revision = ?22)"},
+                            ", " + param(kInsertSeqParam) + ")"},
+      {&stmts_->update, "UPDATE kb_entries SET updated_ms = ?1, revision = revision + 1, " +
+                            entry_content_assignments(2) + ", change_seq = " +
+                            param(kUpdateSeqParam) + " WHERE id = " + param(kUpdateIdParam) +
+                            " AND (" + rev + " IS NULL OR revision = " + rev + ")"},
       {&stmts_->get, "SELECT " + entry_select_columns() + " FROM kb_entries WHERE id = ?1"},
       {&stmts_->revision_of, "SELECT revision FROM kb_entries WHERE id = ?1"},
       {&stmts_->remove, "DELETE FROM kb_entries WHERE id = ?1 AND (?2 IS NULL OR revision = ?2)"},
@@ -202,7 +211,7 @@ KbResult<KbEntry> KbStore::insert_locked(const KbEntry& entry, int64_t now) {
     stmt.bind(1, stored.created_ms);
     stmt.bind(2, stored.updated_ms);
     bind_entry_content(stmt, stored, 3);
-    stmt.bind(21, *seq);
+    stmt.bind(kInsertSeqParam, *seq);
     const int rc = stmt.step();
     if (rc != SQLITE_DONE) return sqlite_error(db_, rc, path_ + ": inserting an entry");
   }
@@ -267,9 +276,9 @@ KbResult<KbEntry> KbStore::update(const KbEntry& entry, std::optional<int64_t> e
     ResetOnExit guard{stmt};
     stmt.bind(1, unix_ms());
     bind_entry_content(stmt, entry, 2);
-    stmt.bind(20, *seq);
-    stmt.bind(21, entry.id);
-    if (expected_revision) stmt.bind(22, *expected_revision);
+    stmt.bind(kUpdateSeqParam, *seq);
+    stmt.bind(kUpdateIdParam, entry.id);
+    if (expected_revision) stmt.bind(kUpdateRevisionParam, *expected_revision);
     const int rc = stmt.step();
     if (rc != SQLITE_DONE) return sqlite_error(db_, rc, entry_where(entry.id));
   }

@@ -26,6 +26,7 @@ CogDdnAgent::CogDdnAgent(CogDdnSpec spec, std::shared_ptr<Reasoner> reasoner, Kb
     : spec_(std::move(spec)),
       reasoner_(std::move(reasoner)),
       perception_(spec_.perception, table),
+      perception_input_(perception_input_name(spec_.perception)),
       table_(&table),
       kb_reader_(std::move(kb)),
       hindrance_(spec_.hindrance) {}
@@ -102,9 +103,11 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
 
   // Perceive: O_a and the free floor, on every frame.
   auto t0 = SteadyClock::now();
-  Percept percept = perception_.perceive(obs, derive_seed(seed_, uint64_t(obs.step)));
+  Percept percept = perception_.perceive(obs, derive_seed(seed_, uint64_t(obs.step)), seed_);
   std::vector<Detection> dets = std::move(percept.detections);
-  if (spec_.perception.mode == PerceptionSpec::Mode::Learned)
+  // Only oracle perception may hand on the renderer's instance ids; the others' tracks are
+  // the agent's own.
+  if (spec_.perception.mode != PerceptionSpec::Mode::Oracle)
     tracker_.assign(dets, obs.pose, spec_.camera_height_m);
   FreeSpaceProfile fs;
   if (percept.free_space)
@@ -156,11 +159,16 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
 
   // Keep the state for reflection, unless this step is itself following a correction.
   if (rec.process != StepProcess::ReflectQueued && rec.process != StepProcess::Reflect) {
-    Snapshot snap{obs,       dets,
-                  fs,        d.thought,
-                  d.process, m->matched,
-                  target,    make_situation(d.process, fs, obs.pose, target, obstacle_flag_),
-                  obs.step};
+    Snapshot snap{
+        obs,
+        dets,
+        fs,
+        d.thought,
+        d.process,
+        m->matched,
+        target,
+        make_situation(d.process, fs, obs.pose, target, obstacle_flag_, perception_input_),
+        obs.step};
     last_ = std::move(snap);
   }
   return rec;
@@ -268,8 +276,8 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
     return d;
   }
   plan_.clear();
-  const Situation s =
-      make_situation(KbProcess::Exploit, view.free_space, view.obs.pose, target, obstacle_flag_);
+  const Situation s = make_situation(KbProcess::Exploit, view.free_space, view.obs.pose, target,
+                                     obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Exploit, s, rec);
   ExploitInput in{demand_, view,     matched,
                   target,  memory_,  obstacle_flag_,
@@ -302,7 +310,7 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
     return d;
   }
   const Situation s = make_situation(KbProcess::Explore, view.free_space, view.obs.pose,
-                                     std::nullopt, obstacle_flag_);
+                                     std::nullopt, obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Explore, s, rec);
   ExploreInput in{demand_, view, memory_, obstacle_flag_, map(), examples, candidates};
   d.thought = reasoner_->explore(in);

@@ -119,7 +119,8 @@ class CogDdnAgent : public Agent {
   CogDdnSpec spec_;
   std::shared_ptr<Reasoner> reasoner_;
   Perception perception_;
-  DetectionTracker tracker_;  // track ids for learned detections (they carry none)
+  std::string perception_input_;  // what situations are perceived from (perception_input_name)
+  DetectionTracker tracker_;      // track ids for learned detections (they carry none)
   const CategoryTable* table_;
   KbReader kb_reader_;
 

@@ -1,12 +1,15 @@
 #include "core/loop/situation_builder.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace cogddn::core {
 
 Situation make_situation(KbProcess process, const FreeSpaceProfile& fs, const Pose& pose,
-                         const std::optional<TargetEstimate>& target, bool obstacle_flag) {
+                         const std::optional<TargetEstimate>& target, bool obstacle_flag,
+                         std::string perception) {
   Situation s;
+  s.perception = std::move(perception);
   s.process = process;
   if (target) {
     s.target_categories = {target->category};

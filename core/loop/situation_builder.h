@@ -13,8 +13,10 @@
 
 namespace cogddn::core {
 
+// `perception` is what the features came from (perception_input_name).
 Situation make_situation(KbProcess process, const FreeSpaceProfile& free_space, const Pose& pose,
-                         const std::optional<TargetEstimate>& target, bool obstacle_flag);
+                         const std::optional<TargetEstimate>& target, bool obstacle_flag,
+                         std::string perception);
 
 // The estimate of a detection as a target (the level-frame centre's bearing, distance, height).
 TargetEstimate target_from_detection(const Detection& d, double camera_height_m);

@@ -49,6 +49,11 @@ struct DetectionTally::Counts {
   std::vector<long> pixel_objects, pixel_found, distance_objects, distance_found;
   long false_positives = 0;
   std::vector<std::vector<double>> center_error, center_relative, free_error;
+  std::vector<double> true_positive_iou;
+  // misses of one object in consecutive frames of a sequence
+  long sequence = -1;
+  std::map<uint32_t, bool> missed_before;  // the previous frame's counted objects
+  long pairs = 0, missed_first = 0, missed_both = 0;
   Counts()
       : pixel_objects(kPixelBins.size() - 1),
         pixel_found(kPixelBins.size() - 1),
@@ -63,7 +68,7 @@ namespace {
 
 // Matches one frame's predictions to its labels (per category, highest score first, best IoU).
 void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> predicted,
-                 int min_pixels, DetectionTally::Counts& t) {
+                 int min_pixels, long sequence, DetectionTally::Counts& t) {
   std::stable_sort(predicted.begin(), predicted.end(), [](const Detection& a, const Detection& b) {
     return a.score != b.score ? a.score > b.score : a.pixels > b.pixels;
   });
@@ -87,6 +92,7 @@ void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> pre
       continue;
     }
     taken[size_t(best)] = true;
+    t.true_positive_iou.push_back(best_iou);
     const Detection& g = truth[size_t(best)];
     if (int b = bin_of(kDistanceBins, g.distance_m); b >= 0) {
       const double err = (p.box3d.center - g.box3d.center).norm();
@@ -94,11 +100,21 @@ void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> pre
       t.center_relative[size_t(b)].push_back(err / std::max(g.distance_m, 0.1));
     }
   }
+  std::map<uint32_t, bool> missed_now;
   for (size_t g = 0; g < truth.size(); ++g) {
     const Detection& d = truth[g];
     if (d.pixels < min_pixels) continue;
     ++t.ground_truth[d.category];
     const bool found = taken[g];
+    if (sequence >= 0) {
+      missed_now[d.instance_id] = !found;
+      if (auto it = t.missed_before.find(d.instance_id);
+          sequence == t.sequence && it != t.missed_before.end()) {
+        ++t.pairs;
+        t.missed_first += it->second;
+        t.missed_both += it->second && !found;
+      }
+    }
     if (int b = bin_of(kPixelBins, double(d.pixels)); b >= 0) {
       ++t.pixel_objects[size_t(b)];
       t.pixel_found[size_t(b)] += found;
@@ -108,6 +124,8 @@ void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> pre
       t.distance_found[size_t(b)] += found;
     }
   }
+  t.sequence = sequence;
+  t.missed_before = std::move(missed_now);
 }
 
 // All-point interpolated average precision (PASCAL VOC 2010 on).
@@ -178,6 +196,12 @@ Json counts_json(const DetectionTally::Counts& t, long frames) {
       {"objects", objects},
       {"true_positives", found},
       {"false_positives", t.false_positives},
+      {"true_positive_iou_median", median(t.true_positive_iou)},
+      {"consecutive_misses",
+       {{"pairs", t.pairs},
+        {"miss_rate", t.pairs ? double(t.missed_first) / double(t.pairs) : 0.0},
+        {"miss_after_miss",
+         t.missed_first ? double(t.missed_both) / double(t.missed_first) : 0.0}}},
       {"center_error_by_distance_m", centre},
       {"free_space_error_by_distance_m", free}};
 }
@@ -194,8 +218,8 @@ DetectionTally& DetectionTally::operator=(DetectionTally&&) noexcept = default;
 void DetectionTally::add_frame(const std::vector<Detection>& truth,
                                std::vector<Detection> predicted,
                                const std::vector<float>& free_truth_m,
-                               const std::vector<float>& free_predicted_m) {
-  tally_frame(truth, std::move(predicted), counts_->min_pixels, *counts_);
+                               const std::vector<float>& free_predicted_m, long sequence) {
+  tally_frame(truth, std::move(predicted), counts_->min_pixels, sequence, *counts_);
   for (size_t b = 0; b < free_truth_m.size(); ++b) {
     const int bin = bin_of(kFreeDistanceBins, free_truth_m[b]);
     if (bin < 0) continue;

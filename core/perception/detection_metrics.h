@@ -25,18 +25,21 @@ class DetectionTally {
   DetectionTally(DetectionTally&&) noexcept;
   DetectionTally& operator=(DetectionTally&&) noexcept;
 
-  // One frame: its labelled objects, what the detector reported, and the free floor per
-  // bearing bin (true and predicted, the same bins; empty when not predicted).
+  // One frame: its labelled objects (their instance ids), what the detector reported, and
+  // the free floor per bearing bin (true and predicted, the same bins; empty when not
+  // predicted). Frames of one `sequence` (>= 0) passed one after another are consecutive
+  // steps: an object counted in both tells whether misses persist.
   void add_frame(const std::vector<Detection>& truth, std::vector<Detection> predicted,
-                 const std::vector<float>& free_truth_m,
-                 const std::vector<float>& free_predicted_m);
+                 const std::vector<float>& free_truth_m, const std::vector<float>& free_predicted_m,
+                 long sequence = -1);
 
   int frames() const;
   // {"mean_ap50", "categories", "ap50": {category: ap}, "recall_by_pixels": [{"from", "to",
   //  "objects", "recall"}], "recall_by_distance_m": [...], "false_positives_per_frame", "objects",
-  //  "true_positives", "false_positives", "center_error_by_distance_m": [{"from", "to", "matches",
-  //  "median_m", "median_relative"}], "free_space_error_by_distance_m": [{"from", "to", "bins",
-  //  "median_m"}]}
+  //  "true_positives", "false_positives", "true_positive_iou_median", "consecutive_misses":
+  //  {"pairs", "miss_rate", "miss_after_miss"}, "center_error_by_distance_m": [{"from", "to",
+  //  "matches", "median_m", "median_relative"}], "free_space_error_by_distance_m": [{"from", "to",
+  //  "bins", "median_m"}]}
   Json json() const;
 
   struct Counts;  // opaque

@@ -1,6 +1,9 @@
-// The `noisy` perception mode's error model, applied to exact (oracle) detections: misses of
-// small instances and, with a probability, of far ones; Gaussian noise on the 3D centre
-// proportional to its distance; and now and then a wrong category of similar size.
+// The `noisy` perception mode's error model, applied to exact (oracle) detections: misses by
+// visible size (always under min_pixels), correlated over an episode's consecutive steps, and
+// with a further probability of far ones; Gaussian noise on the 2D box edges and on the 3D
+// centre in proportion to the distance; now and then a wrong category of similar size; and a
+// Poisson number of invented objects per frame. Its defaults are fitted to the learned
+// detector (perception_spec.h).
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "core/catalog/category_table.h"
+#include "core/env/frame.h"
 #include "core/perception/detection.h"
 #include "core/perception/perception_spec.h"
 
@@ -21,10 +25,13 @@ class NoiseModel {
   // The spec must pass validate(); the table is read once, here.
   NoiseModel(const PerceptionSpec& spec, const CategoryTable& table);
 
-  // Exact detections with the error model applied, in the same order minus the missed
-  // ones. Deterministic for (spec.seed, frame_key); each instance draws from its own stream
-  // under that key, so what happens to one object does not depend on what else is in view.
-  std::vector<Detection> apply(std::vector<Detection> exact, uint64_t frame_key) const;
+  // Exact detections of `frame` with the error model applied, in the same order minus the
+  // missed ones, then the invented ones. Deterministic for (spec.seed, frame_key, and for the
+  // misses sequence_key and step); each instance draws from its own stream, so what happens to
+  // one object does not depend on what else is in view. Misses of one instance agree over
+  // consecutive steps of one sequence (spec.miss_persistence).
+  std::vector<Detection> apply(std::vector<Detection> exact, const Frame& frame, int horizon_deg,
+                               uint64_t frame_key, uint64_t sequence_key, int step) const;
 
   // Categories that a detection of `category` can be confused with: the spec's
   // confusion_neighbours nearest by typical size, never itself nor a structure category
@@ -35,8 +42,12 @@ class NoiseModel {
   struct SizedCategory {
     std::string name;
     Vec3 shape;  // orientation-free size signature, see size_signature()
+    Vec3 typical_size_m;
   };
   std::vector<std::string> nearest_by_size(Vec3 shape, std::string_view exclude) const;
+  // Whether an instance of `pixels` is missed at `step` of a sequence.
+  bool missed(long pixels, uint64_t sequence_seed, uint32_t instance, int step) const;
+  std::vector<Detection> invented(const Frame& frame, int horizon_deg, uint64_t frame_seed) const;
 
   PerceptionSpec spec_;
   std::vector<SizedCategory> candidates_;  // every non-structure category

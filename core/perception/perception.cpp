@@ -132,12 +132,19 @@ FreeSpaceProfile profile_of(const std::vector<float>& free_m, double half_hfov_d
 }  // namespace
 
 Percept Perception::perceive(const Observation& obs, uint64_t frame_key) const {
+  return perceive(obs, frame_key, frame_key);
+}
+
+Percept Perception::perceive(const Observation& obs, uint64_t frame_key,
+                             uint64_t sequence_key) const {
   Percept out;
   if (spec_.mode != PerceptionSpec::Mode::Learned) {
     std::vector<Detection> exact = oracle_detections(obs);
-    out.detections = spec_.mode == PerceptionSpec::Mode::Oracle
-                         ? std::move(exact)
-                         : noise_.apply(std::move(exact), frame_key);
+    if (spec_.mode == PerceptionSpec::Mode::Oracle || !obs.frame)
+      out.detections = std::move(exact);
+    else
+      out.detections = noise_.apply(std::move(exact), *obs.frame, obs.pose.horizon_deg, frame_key,
+                                    sequence_key, obs.step);
     return out;
   }
   if (!obs.frame || obs.frame->rgb.empty()) return out;

@@ -46,10 +46,14 @@ class Perception {
 
   // Detections of one observation; none when it has no frame. Deterministic for
   // (spec.seed, frame_key): pass something unique per frame, e.g. episode hash ^ step.
-  // Learned detections have no instance id (0): a caller that needs tracks associates them
+  // noisy's misses of an instance agree over consecutive steps (obs.step) of one
+  // sequence_key (the episode); without one every frame is its own sequence.
+  // Learned and invented detections have no instance id (0), and no agent may read noisy's
+  // (they are the renderer's): a caller that needs tracks associates them
   // (track_association.h).
   std::vector<Detection> detect(const Observation& obs, uint64_t frame_key) const;
   Percept perceive(const Observation& obs, uint64_t frame_key) const;
+  Percept perceive(const Observation& obs, uint64_t frame_key, uint64_t sequence_key) const;
 
   const PerceptionSpec& spec() const { return spec_; }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace cogddn::core {
 
@@ -62,7 +63,19 @@ Status validate(const PerceptionSpec& spec) {
   if (spec.confusion_neighbours < 1)
     return Error{"perception.confusion_neighbours",
                  "must be >= 1, got " + std::to_string(spec.confusion_neighbours)};
-  if (Status s = check_probability(spec.far_miss_probability, "far_miss_probability"); !s) return s;
+  for (auto [value, field] : {std::pair{spec.box_noise_fraction, "box_noise_fraction"},
+                              {spec.false_positives_per_frame, "false_positives_per_frame"}})
+    if (!(value >= 0.0) || std::isinf(value))
+      return Error{std::string("perception.") + field,
+                   "must be >= 0, got " + std::to_string(value)};
+  if (!(spec.miss_persistence >= 0.0 && spec.miss_persistence < 1.0))
+    return Error{"perception.miss_persistence",
+                 "must be in [0, 1), got " + std::to_string(spec.miss_persistence)};
+  for (auto [p, field] : {std::pair{spec.miss_probability_small, "miss_probability_small"},
+                          {spec.miss_probability_medium, "miss_probability_medium"},
+                          {spec.miss_probability_large, "miss_probability_large"},
+                          {spec.far_miss_probability, "far_miss_probability"}})
+    if (Status s = check_probability(p, field); !s) return s;
   return check_probability(spec.confusion_probability, "confusion_probability");
 }
 

@@ -16,13 +16,25 @@ struct PerceptionSpec {
   enum class Mode { Oracle, Noisy, Learned } mode = Mode::Noisy;
   // learned: what 3D positions and free space come from (the network, or depth in the box)
   enum class Modality { Rgb, Rgbd } modality = Modality::Rgb;
-  std::string detector_dir;             // learned: the model folder ("" = the shipped one)
-  int min_pixels = 50;                  // noisy: instances with fewer pixels are missed
-  double far_m = 4.0;                   // noisy: centres farther than this (horizontally)...
-  double far_miss_probability = 0.2;    // ...are missed with this probability
-  double center_noise_fraction = 0.05;  // noisy: centre noise std per axis, x distance
-  double confusion_probability = 0.03;  // noisy: chance of a wrong category of similar size
-  int confusion_neighbours = 3;         // the wrong category is one of this many nearest
+  std::string detector_dir;  // learned: the model folder ("" = the shipped one)
+  // noisy: an error model fitted to the learned detector's measured errors on unseen houses
+  // (scripts/fit_noisy.py, results/noisy_fit.json; docs/perception.md shows the fit).
+  int min_pixels = 50;  // instances with fewer pixels are missed
+  // the chance of missing an instance by its visible pixels: [min_pixels, 200), [200, 1000),
+  // 1000 or more (perception eval's recall bins)
+  double miss_probability_small = 0.811;
+  double miss_probability_medium = 0.506;
+  double miss_probability_large = 0.234;
+  // how much an instance's miss draws in one episode agree from one step to the next: the
+  // lag-one correlation of the Gaussian behind them (0: every frame independent)
+  double miss_persistence = 0.825;
+  double far_m = 4.0;                        // centres farther than this (horizontally)...
+  double far_miss_probability = 0.0;         // ...are missed with this further probability
+  double center_noise_fraction = 0.107;      // centre noise std per axis, x distance
+  double box_noise_fraction = 0.08;          // 2D box edge noise std, x the box's width or height
+  double false_positives_per_frame = 1.161;  // the mean of a Poisson count of invented objects
+  double confusion_probability = 0.03;       // chance of a wrong category of similar size
+  int confusion_neighbours = 3;              // the wrong category is one of this many nearest
   uint64_t seed = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "core/runtime/agent_config.h"
 
+#include "core/perception/perception_rates.h"
+
 namespace cogddn::core {
 
 Json agent_config_to_json(const AgentConfig& c) {
@@ -7,12 +9,7 @@ Json agent_config_to_json(const AgentConfig& c) {
   Json j = {{"agent", c.agent},
             {"reasoner", c.reasoner},
             {"perception", std::string(perception_mode_name(p.mode))},
-            {"perception_rates",
-             {{"min_pixels", p.min_pixels},
-              {"far_m", p.far_m},
-              {"far_miss_probability", p.far_miss_probability},
-              {"center_noise_fraction", p.center_noise_fraction},
-              {"confusion_probability", p.confusion_probability}}},
+            {"perception_rates", perception_rates_to_json(p)},
             {"memory", memory_mode_name(c.memory)},
             {"kb_use", std::string(kb_use_name(c.kb_use))},
             {"reflection", c.reflection},
@@ -60,14 +57,9 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     }
     if (auto v = j.get("detector")) c.perception.detector_dir = v->str();
     if (auto r = j.get("perception_rates")) {
-      if (auto v = r->get("min_pixels")) c.perception.min_pixels = int(v->number_in(0, 1e6));
-      if (auto v = r->get("far_m")) c.perception.far_m = v->number_in(0, 100);
-      if (auto v = r->get("far_miss_probability"))
-        c.perception.far_miss_probability = v->number_in(0, 1);
-      if (auto v = r->get("center_noise_fraction"))
-        c.perception.center_noise_fraction = v->number_in(0, 1);
-      if (auto v = r->get("confusion_probability"))
-        c.perception.confusion_probability = v->number_in(0, 1);
+      auto rates = perception_rates_from_json(*r, c.perception);
+      if (!rates) return rates.error();
+      c.perception = std::move(rates).value();
     }
     if (auto v = j.get("memory")) {
       auto m = parse_memory_mode(v->str());

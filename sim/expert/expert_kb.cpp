@@ -109,7 +109,8 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
       const core::Observation obs = (*env)->observe();
       const core::Action a = actions[step];
       const core::Percept percept =
-          perception.perceive(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step));
+          perception.perceive(obs, core::derive_seed(spec.seed ^ uint64_t(report.episodes), step),
+                              spec.seed ^ uint64_t(report.episodes));
       const std::vector<core::Detection>& dets = percept.detections;
       // the nearest detection of a goal category is the target the expert heads for
       const core::Detection* target = nullptr;
@@ -129,7 +130,8 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
         core::KbEntry e;
         e.source = core::KbSource::Expert;
         e.demand = instruction.text;
-        e.situation = core::make_situation(core::KbProcess::Exploit, fs, obs.pose, t, obstacle);
+        e.situation = core::make_situation(core::KbProcess::Exploit, fs, obs.pose, t, obstacle,
+                                           core::perception_input_name(spec.perception));
         e.target_position_m = target->box3d.center;
         e.description = note.description;
         e.reasoning = note.reasoning;

@@ -119,7 +119,7 @@ core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit) {
         plan = world->oracle->expert_plan(start->front(), {present[rng.below(present.size())]});
       std::reverse(plan.begin(), plan.end());  // popped from the back
       for (int f = 0; f < walks[w].frames; ++f) {
-        if (auto ok = visit((*env)->observe(), house, ref); !ok) return ok;
+        if (auto ok = visit((*env)->observe(), house, ref, walks[w].index); !ok) return ok;
         core::Action next = random_action(rng);
         if (!plan.empty()) {
           next = plan.back();
@@ -148,7 +148,8 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
   DatasetReport report;
   auto walked = walk_frames(
       spec,
-      [&](const core::Observation& obs, uint64_t house, const std::string& ref) -> core::Status {
+      [&](const core::Observation& obs, uint64_t house, const std::string& ref,
+          int) -> core::Status {
         const std::string split = splits.at(house);
         char name[64];
         std::snprintf(name, sizeof name, "images/%s/%06d.png", split.c_str(), report.frames);

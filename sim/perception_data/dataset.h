@@ -49,9 +49,10 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
                                                      const DatasetProgress& progress = {});
 
 // Renders the frames of the spec's walks in order (spec.out_dir is not used) and hands each
-// to `visit` with the house's seed and reference; stops at the first error.
+// to `visit` with the house's seed and reference and the walk's index (consecutive frames of
+// one walk are consecutive steps); stops at the first error.
 using FrameVisitor = std::function<core::Status(const core::Observation& obs, uint64_t house_seed,
-                                                const std::string& house_ref)>;
+                                                const std::string& house_ref, int walk)>;
 core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit);
 
 // The split a house of the range falls in: "train", "val" or "test" (70/10/20 by house, a

@@ -11,6 +11,7 @@
 #include "core/common/rng.h"
 #include "core/perception/detection_metrics.h"
 #include "core/perception/perception.h"
+#include "core/perception/perception_rates.h"
 #include "sim/perception_data/frame_labels.h"
 
 namespace cogddn::sim {
@@ -39,10 +40,13 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
   std::set<std::string> houses;
   auto walked = walk_frames(
       spec.frames,
-      [&](const core::Observation& obs, uint64_t, const std::string& ref) -> core::Status {
+      [&](const core::Observation& obs, uint64_t, const std::string& ref,
+          int walk) -> core::Status {
         const FrameLabels truth = label_frame(obs);
         for (size_t m = 0; m < modes.size(); ++m) {
           const uint64_t key = core::derive_seed(spec.frames.seed, uint64_t(frames));
+          // a walk is one sequence: noisy's misses persist along it as along an episode
+          const uint64_t sequence = core::derive_seed(spec.frames.seed, 1u << 31 | uint64_t(walk));
           if (detectors[m]) {
             // AP from every detection down to a low score; recall, false positives and 3D
             // errors at the model's operating point, the detections the agent acts on.
@@ -53,12 +57,14 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
             for (const core::Detection& det : d.detections)
               if (det.score >= threshold) kept.push_back(det);
             tallies[m].add_frame(truth.objects, std::move(d.detections), truth.free_floor_m,
-                                 d.free_m);
-            operating[m].add_frame(truth.objects, std::move(kept), truth.free_floor_m, d.free_m);
+                                 d.free_m, walk);
+            operating[m].add_frame(truth.objects, std::move(kept), truth.free_floor_m, d.free_m,
+                                   walk);
             continue;
           }
           // Both built-in modes take free space from exact depth, as the labels do: no error.
-          tallies[m].add_frame(truth.objects, modes[m]->detect(obs, key), truth.free_floor_m, {});
+          tallies[m].add_frame(truth.objects, modes[m]->perceive(obs, key, sequence).detections,
+                               truth.free_floor_m, {}, walk);
         }
         houses.insert(ref);
         ++frames;
@@ -80,6 +86,8 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
       figures = operating[m].json();
       for (const char* key : {"mean_ap50", "categories", "ap50"}) figures[key] = all[key];
       figures["score_threshold"] = detectors[m]->model().score_threshold;
+    } else if (spec.modes[m].spec.mode == core::PerceptionSpec::Mode::Noisy) {
+      figures["rates"] = core::perception_rates_to_json(spec.modes[m].spec);
     }
     out["modes"][spec.modes[m].name] = std::move(figures);
   }
@@ -129,6 +137,12 @@ std::string perception_eval_markdown(const core::Json& f) {
     for (const core::Json& b : m["center_error_by_distance_m"])
       md += range(b) + " m " + num(b["median_m"], "%.3f") + " m / " + pct(b["median_relative"]) +
             " %; ";
+    const core::Json& runs = m["consecutive_misses"];
+    md += "\n\n2D IoU of true positives (median): " + num(m["true_positive_iou_median"], "%.3f") +
+          ". An object missed in one frame of a walk is missed in the next " +
+          pct(runs["miss_after_miss"]) + " % of the time (misses overall " +
+          pct(runs["miss_rate"]) + " %, " + std::to_string(runs["pairs"].get<long>()) +
+          " pairs of consecutive frames).";
     md += "\n\nFree-space error (median): ";
     for (const core::Json& b : m["free_space_error_by_distance_m"])
       md += range(b) + " m " + num(b["median_m"], "%.3f") + " m; ";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "core/kb/store.h"
 #include "core/loop/baseline_agents.h"
@@ -71,6 +72,34 @@ TEST(ShortTermMemory, RecordsRepeatedRotationsOnce) {
   m.record(Action::MoveAhead, true);
   EXPECT_EQ(m.items().size(), 6u);
   EXPECT_EQ(m.rotation_since_move_deg(), 0);
+}
+
+// Only oracle perception hands the renderer's instance ids on; noisy detections carry the
+// agent's own track ids (1, 2, ... per episode).
+TEST(CogDdnAgent, NoisyTracksAreTheAgentsOwnNotTheRenderers) {
+  SyntheticScene scene;
+  scene.boxes.push_back({700, InstanceKind::Object, "Mug", {0.3, 0.8, 2.0}, {0.3, 0.3, 0.3}, 0});
+  scene.boxes.push_back(
+      {900, InstanceKind::Object, "DiningTable", {-0.6, 0.35, 3.0}, {1.2, 0.7, 0.8}, 0});
+  for (PerceptionSpec::Mode mode : {PerceptionSpec::Mode::Oracle, PerceptionSpec::Mode::Noisy}) {
+    FakeEnvironment env(scene);
+    env.reset({{0, 0}, 0, 30});
+    CogDdnSpec spec;
+    spec.perception.mode = mode;
+    spec.perception.false_positives_per_frame = 0;  // only the two boxes, for the id check
+    spec.oracle_categories = {"Mug"};
+    CogDdnAgent agent(spec, builtin(), KbSnapshot{});
+    agent.reset("I want a hot drink", 3);
+    std::set<uint32_t> ids;
+    for (const StepRecord& r : drive(agent, env, 6))
+      for (const Detection& d : r.detections) ids.insert(d.instance_id);
+    ASSERT_FALSE(ids.empty());
+    for (uint32_t id : ids)
+      if (mode == PerceptionSpec::Mode::Oracle)
+        EXPECT_TRUE(id == 700 || id == 900) << id;
+      else
+        EXPECT_TRUE(id >= 1 && id < 100) << "noisy passed on the renderer's id " << id;
+  }
 }
 
 TEST(CogDdnAgent, ExploreReturnsASequenceAndPopsItWhileNothingMatches) {

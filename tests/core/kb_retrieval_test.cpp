@@ -178,6 +178,37 @@ TEST(RetrievalIndex, TiesGoToTheSmallerIdWhateverTheInsertionOrder) {
   EXPECT_TRUE(index.nearest(sample_kb_entry().situation, 0).empty());
 }
 
+TEST(RetrievalIndex, AnswersOnlyWithEntriesOfTheQuerysPerception) {
+  RetrievalIndex index;
+  const auto add = [&](int64_t id, const char* perception, double bearing) {
+    KbEntry e = sample_kb_entry();
+    e.id = id;
+    e.situation.perception = perception;
+    e.situation.target_bearing_deg = bearing;
+    index.upsert(std::make_shared<const KbEntry>(e));
+  };
+  add(1, "RGB", 0);
+  add(2, "RGB-D + exact ids", 1);  // nearer to the query than 1 and 3, but perceived otherwise
+  add(3, "", 30);                  // a person's entry: answers every perception
+  add(4, "RGB-D", 2);
+  Situation q = sample_kb_entry().situation;
+  q.target_bearing_deg = 1;
+  q.perception = "RGB";
+  EXPECT_EQ(ids_of(index.nearest(q, 5)), (std::vector<int64_t>{1, 3}));
+  q.perception = "RGB-D + exact ids";
+  EXPECT_EQ(ids_of(index.nearest(q, 5)), (std::vector<int64_t>{2, 3}));
+  q.perception = "";  // a query that states none sees everything, nearest first
+  EXPECT_EQ(ids_of(index.nearest(q, 5)), (std::vector<int64_t>{2, 1, 4, 3}));
+  EXPECT_EQ(index.size(sample_kb_entry().situation.process), 4u);
+  // Moving an entry to another perception moves it out of the first one's answers.
+  add(1, "RGB-D", 0);
+  q.perception = "RGB";
+  EXPECT_EQ(ids_of(index.nearest(q, 5)), (std::vector<int64_t>{3}));
+  EXPECT_TRUE(index.erase(3));
+  EXPECT_TRUE(index.nearest(q, 5).empty());
+  EXPECT_EQ(index.entries().size(), 3u);
+}
+
 // ---------------------------------------------------------------------------------------
 // KbRetriever: the live index follows the file
 // ---------------------------------------------------------------------------------------

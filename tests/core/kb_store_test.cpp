@@ -533,6 +533,9 @@ TEST(KbSchema, AVersion1FileOpensAndIsMigrated) {
   ASSERT_TRUE(second);
   EXPECT_TRUE(second->situation.obstacle_flag);
   EXPECT_EQ(second->situation.free_ahead_m[0], 1.0f);
+  // v3: entries from before learned perception were perceived from exact ids and depth.
+  EXPECT_EQ(first->situation.perception, "RGB-D + exact ids");
+  EXPECT_EQ(second->situation.perception, "RGB-D + exact ids");
 
   // v2's tables were back-filled from v1's JSON columns.
   KbQuery q;

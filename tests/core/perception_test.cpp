@@ -29,6 +29,21 @@ PerceptionSpec oracle_spec() {
   return spec;
 }
 
+// DESIGN.md's first error model: size threshold, far misses, centre noise and confusions only
+// (noisy's fitted defaults add misses by size, persistence, box noise and invented objects).
+PerceptionSpec design_spec() {
+  PerceptionSpec spec;
+  spec.miss_probability_small = spec.miss_probability_medium = spec.miss_probability_large = 0;
+  spec.miss_persistence = 0;
+  spec.far_m = 4.0;
+  spec.far_miss_probability = 0.2;
+  spec.center_noise_fraction = 0.05;
+  spec.box_noise_fraction = 0;
+  spec.false_positives_per_frame = 0;
+  spec.confusion_probability = 0.03;
+  return spec;
+}
+
 const Detection* find_detection(const std::vector<Detection>& detections, uint32_t id) {
   for (const Detection& d : detections)
     if (d.instance_id == id) return &d;
@@ -279,14 +294,10 @@ TEST(OraclePerception, MismatchedBuffersAreAProgrammerError) {
 // Spec and modes
 // ---------------------------------------------------------------------------------------
 
-TEST(PerceptionSpec, DefaultsAreDesignMds) {
-  const PerceptionSpec spec;
+TEST(PerceptionSpec, DefaultsAreNoisyAndValid) {
+  const PerceptionSpec spec;  // the fitted rates themselves: tests/sim/noisy_fit_test.cpp
   EXPECT_EQ(spec.mode, PerceptionSpec::Mode::Noisy);
   EXPECT_EQ(spec.min_pixels, 50);
-  EXPECT_DOUBLE_EQ(spec.far_m, 4.0);
-  EXPECT_DOUBLE_EQ(spec.far_miss_probability, 0.2);
-  EXPECT_DOUBLE_EQ(spec.center_noise_fraction, 0.05);
-  EXPECT_DOUBLE_EQ(spec.confusion_probability, 0.03);
   EXPECT_TRUE(validate(spec));
 }
 
@@ -302,6 +313,18 @@ TEST(PerceptionSpec, ValidationNamesTheBadField) {
   spec = {};
   spec.confusion_probability = std::nan("");
   EXPECT_EQ(validate(spec).error().where, "perception.confusion_probability");
+  spec = {};
+  spec.miss_probability_medium = -0.1;
+  EXPECT_EQ(validate(spec).error().where, "perception.miss_probability_medium");
+  spec = {};
+  spec.miss_persistence = 1.0;
+  EXPECT_EQ(validate(spec).error().where, "perception.miss_persistence");
+  spec = {};
+  spec.false_positives_per_frame = -1;
+  EXPECT_EQ(validate(spec).error().where, "perception.false_positives_per_frame");
+  spec = {};
+  spec.box_noise_fraction = INFINITY;
+  EXPECT_EQ(validate(spec).error().where, "perception.box_noise_fraction");
   spec = {};
   spec.min_pixels = -1;
   auto created = Perception::create(spec);
@@ -477,7 +500,7 @@ void expect_matches(const PerceptionSpec& spec, const NoiseStats& s) {
 
 TEST(NoisyPerception, SameSeedAndKeyGiveIdenticalDetections) {
   const std::vector<Observation> views = statistics_views();
-  PerceptionSpec spec;
+  PerceptionSpec spec;  // the fitted defaults: every mechanism at work
   spec.seed = 42;
   spec.confusion_probability = 0.3;  // so categories take part in the comparison too
   const Perception a(spec), b(spec);
@@ -511,7 +534,11 @@ TEST(NoisyPerception, SameSeedAndKeyGiveIdenticalDetections) {
 
 TEST(NoisyPerception, AnInstancesFateDoesNotDependOnWhatElseIsInView) {
   const std::vector<Observation> views = statistics_views();
-  const Perception perception(PerceptionSpec{});
+  PerceptionSpec spec = design_spec();
+  spec.box_noise_fraction = 0.05;
+  spec.miss_probability_medium = 0.3;
+  spec.miss_persistence = 0.5;
+  const Perception perception(spec);
   Observation fewer = views[0];
   // drop one label: that instance disappears, the others must be untouched
   const uint32_t dropped = fewer.labels.front().id;
@@ -532,14 +559,14 @@ TEST(NoisyPerception, AnInstancesFateDoesNotDependOnWhatElseIsInView) {
   }
 }
 
-TEST(NoisyPerception, DefaultRatesMatchOverManyFrames) {
-  const PerceptionSpec spec;  // DESIGN.md's defaults
-  std::printf("defaults, 3000 frames:\n");
+TEST(NoisyPerception, DesignRatesMatchOverManyFrames) {
+  const PerceptionSpec spec = design_spec();
+  std::printf("DESIGN.md's rates, 3000 frames:\n");
   expect_matches(spec, measure(spec, 3000));
 }
 
 TEST(NoisyPerception, ConfiguredRatesAreTheOnesApplied) {
-  PerceptionSpec spec;
+  PerceptionSpec spec = design_spec();
   spec.seed = 7;
   spec.min_pixels = 400;
   spec.far_m = 3.5;
@@ -551,7 +578,7 @@ TEST(NoisyPerception, ConfiguredRatesAreTheOnesApplied) {
 }
 
 TEST(NoisyPerception, ZeroRatesGiveTheOracleAboveTheSizeThreshold) {
-  PerceptionSpec spec;
+  PerceptionSpec spec = design_spec();
   spec.far_miss_probability = 0;
   spec.center_noise_fraction = 0;
   spec.confusion_probability = 0;
@@ -572,6 +599,164 @@ TEST(NoisyPerception, ZeroRatesGiveTheOracleAboveTheSizeThreshold) {
     EXPECT_EQ(n->category, e.category);
   }
   EXPECT_EQ(got.size(), big);
+}
+
+// Misses by visible size, each bin at its own rate, and nothing else.
+TEST(NoisyPerception, MissesBySizeFollowTheirBins) {
+  PerceptionSpec spec = design_spec();
+  spec.far_miss_probability = 0;
+  spec.confusion_probability = 0;
+  spec.miss_probability_small = 0.6;
+  spec.miss_probability_medium = 0.3;
+  spec.miss_probability_large = 0.1;
+  const Perception noisy(spec);
+  // statistics_views() and, for the other bins, a view of a big near box and small ones
+  std::vector<Observation> views = statistics_views();
+  SyntheticCamera cam;
+  cam.width = cam.height = 160;
+  SyntheticScene scene;
+  const double floor_y = -cam.height_m;
+  scene.boxes.push_back(
+      box_in_level_frame(cam, 1, "Bed", {0.0, floor_y + 0.3, 2.2}, {1.6, 0.6, 1.0}, 0));
+  for (double x : {-1.0, 1.0})
+    scene.boxes.push_back(box_in_level_frame(cam, x < 0 ? 2 : 3, "Box", {x, floor_y + 0.15, 2.4},
+                                             {0.3, 0.3, 0.3}, 0));
+  views.push_back(render_observation(scene, cam));
+  long missed[3] = {0, 0, 0}, total[3] = {0, 0, 0};
+  for (int key = 0; key < 1500; ++key) {
+    const Observation& v = views[size_t(key) % views.size()];
+    const auto got = noisy.detect(v, uint64_t(key) * 7919);
+    for (const Detection& e : oracle_detections(v)) {
+      if (e.pixels < spec.min_pixels) continue;
+      const int bin = e.pixels < 200 ? 0 : e.pixels < 1000 ? 1 : 2;
+      ++total[bin];
+      missed[bin] += find_detection(got, e.instance_id) == nullptr;
+    }
+  }
+  const double p[3] = {0.6, 0.3, 0.1};
+  int bins = 0;
+  for (int b = 0; b < 3; ++b)
+    if (total[b] > 300) {
+      ++bins;
+      expect_rate(missed[b], total[b], p[b], "miss rate of a size bin");
+    }
+  EXPECT_EQ(bins, 3) << "the views must hold objects of every size bin: " << total[0] << ", "
+                     << total[1] << ", " << total[2];
+}
+
+// Along one sequence an instance missed at a step is missed at the next more often than on
+// average: with p = 0.5 and latent correlation r, P(miss | miss) = 1/2 + asin(r) / pi.
+TEST(NoisyPerception, MissesPersistAlongASequenceAndNotAcrossThem) {
+  const std::vector<Observation> views = statistics_views();
+  for (double persistence : {0.0, 0.8}) {
+    PerceptionSpec spec = design_spec();
+    spec.far_miss_probability = 0;
+    spec.miss_probability_small = spec.miss_probability_medium = spec.miss_probability_large = 0.5;
+    spec.miss_persistence = persistence;
+    const Perception noisy(spec);
+    long missed_first = 0, missed_both = 0, across_first = 0, across_both = 0;
+    for (uint64_t sequence = 0; sequence < 60; ++sequence) {
+      Observation v = views[sequence % views.size()];
+      std::map<uint32_t, bool> before, other_before;
+      for (int step = 0; step < 30; ++step) {
+        v.step = step;
+        const auto got = noisy.perceive(v, sequence * 1000 + uint64_t(step), sequence).detections;
+        // the same step of the next sequence: independent of this one
+        const auto other =
+            noisy.perceive(v, sequence * 1000 + uint64_t(step), sequence + 1000).detections;
+        for (const Detection& e : oracle_detections(v)) {
+          if (e.pixels < spec.min_pixels) continue;
+          const bool miss = find_detection(got, e.instance_id) == nullptr;
+          const bool other_miss = find_detection(other, e.instance_id) == nullptr;
+          if (step > 0 && before[e.instance_id]) {
+            ++missed_first;
+            missed_both += miss;
+          }
+          if (miss) {
+            ++across_first;
+            across_both += other_miss;
+          }
+          before[e.instance_id] = miss;
+        }
+      }
+    }
+    const double a = persistence;
+    const double lag_one =
+        a == 0 ? 0 : a * (1 - std::pow(a, 46)) / (1 - std::pow(a, 48));  // 24 steps of memory
+    const double expected = 0.5 + std::asin(lag_one) / M_PI;
+    std::printf("persistence %.1f:\n", persistence);
+    expect_rate(missed_both, missed_first, expected, "miss after a miss");
+    expect_rate(across_both, across_first, 0.5, "miss in another sequence");
+  }
+}
+
+// Invented objects: a Poisson count per frame with the configured mean, boxes inside the
+// frame, categories that objects have, no instance id, and 3D where the box is.
+TEST(NoisyPerception, InventedObjectsArePoissonWithTheConfiguredMean) {
+  PerceptionSpec spec = design_spec();
+  spec.far_miss_probability = 0;
+  spec.false_positives_per_frame = 1.5;
+  const Perception noisy(spec);
+  const std::vector<Observation> views = statistics_views();
+  const CategoryTable& table = CategoryTable::builtin();
+  const int frames = 3000;
+  double sum = 0, sum_sq = 0;
+  for (int key = 0; key < frames; ++key) {
+    const Observation& v = views[size_t(key) % views.size()];
+    int invented = 0;
+    for (const Detection& d : noisy.detect(v, uint64_t(key))) {
+      if (d.instance_id != 0) continue;
+      ++invented;
+      EXPECT_GE(d.box.x0, 0);
+      EXPECT_GE(d.box.y0, 0);
+      EXPECT_LE(d.box.x1, v.frame->width);
+      EXPECT_LE(d.box.y1, v.frame->height);
+      EXPECT_FALSE(d.box.empty());
+      const Category* c = table.find(d.category);
+      ASSERT_NE(c, nullptr) << d.category;
+      EXPECT_NE(c->placement, Placement::Structure) << d.category;
+      EXPECT_GT(d.box3d.center.z, 0.0);  // in front of the camera
+      EXPECT_NEAR(d.distance_m, horizontal_distance_m(d.box3d.center), 1e-12);
+    }
+    sum += invented;
+    sum_sq += double(invented) * invented;
+  }
+  const double mean = sum / frames, variance = sum_sq / frames - mean * mean;
+  std::printf("invented per frame: mean %.3f, variance %.3f (configured 1.5)\n", mean, variance);
+  EXPECT_NEAR(mean, 1.5, 4.5 * std::sqrt(1.5 / frames));
+  EXPECT_NEAR(variance, 1.5, 0.25);  // a Poisson count's variance is its mean
+}
+
+// Box noise: each edge moves by box_noise_fraction x the box's side (objects clear of the
+// frame's border, where clamping does not act).
+TEST(NoisyPerception, BoxEdgesMoveByTheConfiguredFraction) {
+  PerceptionSpec spec = design_spec();
+  spec.far_miss_probability = 0;
+  spec.confusion_probability = 0;
+  spec.box_noise_fraction = 0.08;
+  const Perception noisy(spec);
+  const std::vector<Observation> views = statistics_views();
+  double sum_sq = 0;
+  long n = 0;
+  for (int key = 0; key < 800; ++key) {
+    const Observation& v = views[size_t(key) % views.size()];
+    const auto got = noisy.detect(v, uint64_t(key));
+    for (const Detection& e : oracle_detections(v)) {
+      const int w = e.box.x1 - e.box.x0, h = e.box.y1 - e.box.y0;
+      if (e.pixels < spec.min_pixels || w < 20 || h < 20 || e.box.x0 < w / 2 || e.box.y0 < h / 2 ||
+          e.box.x1 > v.frame->width - w / 2 || e.box.y1 > v.frame->height - h / 2)
+        continue;
+      const Detection* d = find_detection(got, e.instance_id);
+      ASSERT_NE(d, nullptr);
+      for (double moved : {double(d->box.x0 - e.box.x0) / w, double(d->box.x1 - e.box.x1) / w,
+                           double(d->box.y0 - e.box.y0) / h, double(d->box.y1 - e.box.y1) / h})
+        sum_sq += moved * moved, ++n;
+    }
+  }
+  ASSERT_GT(n, 400) << "the views need objects clear of the border";
+  const double sd = std::sqrt(sum_sq / double(n));
+  std::printf("box edge noise sd %.4f (configured 0.08, n=%ld)\n", sd, n);
+  EXPECT_NEAR(sd, 0.08, 0.01);  // rounding to whole pixels adds a little
 }
 
 }  // namespace

@@ -9,13 +9,13 @@ namespace {
 
 struct RealRate {
   const char* name;
-  double PerceptionSpec::* field;
+  double PerceptionSpec::*field;
   double lo, hi;
 };
 
 struct WholeRate {
   const char* name;
-  int PerceptionSpec::* field;
+  int PerceptionSpec::*field;
   double lo, hi;
 };
 

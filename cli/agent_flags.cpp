@@ -32,19 +32,7 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                  "When a model fails after its retries: builtin answers that step, or fail ends "
                  "the episode")
       ->check(CLI::IsMember({"builtin", "fail"}));
-  cmd.add_option("--perception", f->perception,
-                 "oracle boxes, noisy (DESIGN.md's error model over exact boxes), or learned (the "
-                 "detector trained on this simulator's frames, docs/perception.md)")
-      ->check(CLI::IsMember({"oracle", "noisy", "learned"}));
-  cmd.add_option("--modality", f->modality,
-                 "learned perception reads rgb (the paper's: 3D and free space from the network) "
-                 "or rgbd (the network's boxes, 3D and free space from depth); default rgb")
-      ->check(CLI::IsMember({"rgb", "rgbd"}));
-  cmd.add_option("--detector", f->detector,
-                 "learned perception's model folder (default: the one shipped in assets/)");
-  cmd.add_option("--perception-config", f->perception_config,
-                 "JSON file of noisy perception's rates, e.g. {\"miss_persistence\": 0.5}; the "
-                 "rest keep their defaults, fitted to the learned detector (docs/perception.md)");
+  add_perception_flags(cmd, f->perception);
   cmd.add_option("--memory", f->memory,
                  "short: recent actions only (the paper); map: plus a map of explored space")
       ->check(CLI::IsMember({"short", "map"}));
@@ -72,6 +60,43 @@ std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::str
   return checked->model;
 }
 
+void add_perception_flags(CLI::App& cmd, PerceptionFlags& flags) {
+  cmd.add_option("--perception", flags.perception,
+                 "oracle boxes, noisy (DESIGN.md's error model over exact boxes), or learned (the "
+                 "detector trained on this simulator's frames, docs/perception.md)")
+      ->check(CLI::IsMember({"oracle", "noisy", "learned"}));
+  cmd.add_option("--modality", flags.modality,
+                 "learned perception reads rgb (the paper's: 3D and free space from the network) "
+                 "or rgbd (the network's boxes, 3D and free space from depth); default rgb")
+      ->check(CLI::IsMember({"rgb", "rgbd"}));
+  cmd.add_option("--detector", flags.detector,
+                 "learned perception's model folder (default: the one shipped in assets/)");
+  cmd.add_option("--perception-config", flags.perception_config,
+                 "JSON file of noisy perception's rates, e.g. {\"miss_persistence\": 0.5}; the "
+                 "rest keep their defaults, fitted to the learned detector (docs/perception.md)");
+}
+
+core::PerceptionSpec perception_from_flags(const PerceptionFlags& f) {
+  core::PerceptionSpec p;
+  auto mode = core::parse_perception_mode(f.perception);
+  if (!mode) throw CommandError{"--perception: " + mode.error().what};
+  p.mode = *mode;
+  if (*mode != core::PerceptionSpec::Mode::Learned && (!f.modality.empty() || !f.detector.empty()))
+    throw CommandError{"--modality and --detector apply to --perception learned only"};
+  if (!f.modality.empty()) p.modality = *core::parse_modality(f.modality);
+  p.detector_dir = f.detector;
+  if (!f.perception_config.empty()) {
+    if (*mode != core::PerceptionSpec::Mode::Noisy)
+      throw CommandError{
+          "--perception-config sets noisy perception's rates: use --perception noisy"};
+    auto spec = core::read_perception_config(f.perception_config, p);
+    if (!spec) throw CommandError{"--perception-config: " + spec.error().message()};
+    p = std::move(spec).value();
+  }
+  if (*mode == core::PerceptionSpec::Mode::Learned) load_detector_or_throw(f.detector);
+  return p;
+}
+
 core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   core::AgentConfig c;
   c.agent = f.agent;
@@ -95,22 +120,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   if (f.agent == "cogddn")
     if (auto ok = core::validate(c.model_backend, c.reasoner); !ok)
       throw CommandError{ok.error().message()};
-  auto mode = core::parse_perception_mode(f.perception);
-  if (!mode) throw CommandError{"--perception: " + mode.error().what};
-  c.perception.mode = *mode;
-  if (*mode != core::PerceptionSpec::Mode::Learned && (!f.modality.empty() || !f.detector.empty()))
-    throw CommandError{"--modality and --detector apply to --perception learned only"};
-  if (!f.modality.empty()) c.perception.modality = *core::parse_modality(f.modality);
-  c.perception.detector_dir = f.detector;
-  if (!f.perception_config.empty()) {
-    if (*mode != core::PerceptionSpec::Mode::Noisy)
-      throw CommandError{
-          "--perception-config sets noisy perception's rates: use --perception noisy"};
-    auto spec = core::read_perception_config(f.perception_config, c.perception);
-    if (!spec) throw CommandError{"--perception-config: " + spec.error().message()};
-    c.perception = std::move(spec).value();
-  }
-  if (*mode == core::PerceptionSpec::Mode::Learned) load_detector_or_throw(f.detector);
+  c.perception = perception_from_flags(f.perception);
   c.memory = *core::parse_memory_mode(f.memory);
   c.kb_use = *core::parse_kb_use(f.kb_use);
   c.reflection = !f.no_reflection;

@@ -10,6 +10,21 @@
 
 namespace cogddn::cli {
 
+// How detections are made: shared by the agent's flags and `kb build` (whose expert must
+// perceive as the agent will).
+struct PerceptionFlags {
+  std::string perception = "noisy";
+  std::string modality;           // "" = rgb (learned only)
+  std::string detector;           // "" = the shipped model (learned only)
+  std::string perception_config;  // a JSON file of noisy's rates
+};
+
+// Registers --perception, --modality, --detector and --perception-config on `cmd`.
+void add_perception_flags(CLI::App& cmd, PerceptionFlags& flags);
+// The perception the flags choose; throws CommandError naming the flag on bad values, and
+// when the learned detector does not load.
+core::PerceptionSpec perception_from_flags(const PerceptionFlags& flags);
+
 struct AgentFlags {
   std::string agent = "cogddn";
   std::string reasoner;  // "" = not given: the --reasoner-config file's, else builtin
@@ -17,10 +32,7 @@ struct AgentFlags {
   std::string reasoner_config;               // a JSON file of model backend settings
   std::string model_cache;                   // a directory, "off", or "" (the command's default)
   std::string model_fallback;                // builtin | fail, "" = not given
-  std::string perception = "noisy";
-  std::string modality;           // "" = rgb (learned only)
-  std::string detector;           // "" = the shipped model (learned only)
-  std::string perception_config;  // a JSON file of noisy's rates
+  PerceptionFlags perception;
   std::string memory = "short";
   std::string kb_use = "exploit";
   bool no_reflection = false;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/agent_flags.h"
 #include "cli/commands.h"
 #include "core/reason/openai/reasoner_factory.h"
 #include "sim/expert/expert_kb.h"
@@ -20,7 +21,7 @@ struct BuildOptions {
   bool hidden_objects = true;
   std::string instructions;
   std::string frames;
-  std::string perception = "noisy";
+  PerceptionFlags perception;  // the expert perceives as the agent will
   bool no_frames = false;
   bool primitives = false;
   std::string annotator = "builtin";
@@ -65,9 +66,7 @@ void build(const BuildOptions& o) {
   spec.scene_count = b - a + 1;
   spec.hidden_objects = o.hidden_objects;
   spec.instructions = o.instructions;
-  auto mode = core::parse_perception_mode(o.perception);
-  if (!mode) throw CommandError{"--perception: " + mode.error().what};
-  spec.perception.mode = *mode;
+  spec.perception = perception_from_flags(o.perception);
   if (!o.no_frames) {
     const std::filesystem::path kb(o.kb);
     spec.frames_dir = o.frames.empty()
@@ -123,9 +122,7 @@ void add_kb_build_command(CLI::App& kb) {
                 "Folder for the entries' frames (default <kb>_frames next to the KB)");
   b->add_flag("--no-frames", o->no_frames,
               "Store no frames (the ShareGPT export is then text-only)");
-  b->add_option("--perception", o->perception,
-                "What the expert's detections come from: noisy (as the agent) or oracle")
-      ->check(CLI::IsMember({"oracle", "noisy"}));
+  add_perception_flags(*b, o->perception);
   b->add_flag("--primitives", o->primitives,
               "Draw objects as primitives (skip the furniture meshes)");
   b->add_option(

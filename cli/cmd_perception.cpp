@@ -14,7 +14,9 @@
 #include "cli/agent_flags.h"
 #include "cli/commands.h"
 #include "core/common/file_write.h"
+#include "core/perception/onnx_export.h"
 #include "core/perception/perception_rates.h"
+#include "sim/eval/scene_split.h"
 #include "sim/perception_data/dataset.h"
 #include "sim/perception_data/perception_eval.h"
 
@@ -45,6 +47,7 @@ struct EvalOptions {
   std::string modes = "noisy,oracle";
   std::string detector;           // the learned mode's model folder ("" = the shipped one)
   std::string perception_config;  // noisy's rates
+  std::string asset_db;           // for ProcTHOR houses
   int min_pixels = 50;
   std::string out;
 };
@@ -79,7 +82,20 @@ void run_dataset(const DatasetOptions& o) {
 
 void run_eval(const EvalOptions& o) {
   sim::PerceptionEvalSpec spec;
-  std::tie(spec.frames.first_seed, spec.frames.last_seed) = parse_seed_range(o.scenes, "--scenes");
+  // a generator range stays a range (its houses get hidden objects); anything else a scene
+  // split names (a folder, a collection, a house file) becomes its house references
+  const bool range = o.scenes.find_first_not_of("gen:0123456789-") == std::string::npos &&
+                     o.scenes.find('-') != std::string::npos;
+  if (range) {
+    std::tie(spec.frames.first_seed, spec.frames.last_seed) =
+        parse_seed_range(o.scenes, "--scenes");
+  } else {
+    auto refs = sim::expand_scene_split(o.scenes);
+    if (!refs) throw CommandError{"--scenes: " + refs.error().message()};
+    spec.frames.house_refs = std::move(refs).value();
+    spec.scenes = o.scenes;
+  }
+  spec.frames.asset_db = o.asset_db;
   spec.frames.frames = o.frames;
   spec.frames.seed = o.seed;
   spec.frames.image_px = o.size;
@@ -143,6 +159,37 @@ void run_coco(const CocoOptions& o) {
               o.split.empty() ? "every frame" : o.split.c_str());
 }
 
+struct OnnxOptions {
+  std::string detector;  // "" = the shipped model
+  std::string out;
+};
+
+// A Darknet model folder as an ONNX model folder: model.onnx and the card, marked as such.
+void run_export_onnx(const OnnxOptions& o) {
+  const std::shared_ptr<const core::DetectorModel> model = load_detector_or_throw(o.detector);
+  if (!model->onnx.empty())
+    throw CommandError{"--detector: " + model->dir + " is an ONNX model already"};
+  auto convs = core::read_darknet_weights(model->dir + "/model.weights", model->net);
+  if (!convs) throw CommandError{convs.error().message()};
+  auto onnx = core::detector_onnx(model->net, *convs);
+  if (!onnx) throw CommandError{onnx.error().message()};
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw CommandError{o.out + ": cannot create: " + ec.message()};
+  core::Json card = model->card;
+  card["exported_from"] = model->dir;
+  if (auto ok = core::write_file_atomic(o.out + "/model.onnx", *onnx); !ok)
+    throw CommandError{ok.error().message()};
+  if (auto ok = core::write_file_atomic(o.out + "/model_card.json", card.dump(1) + "\n"); !ok)
+    throw CommandError{ok.error().message()};
+  // loading it back runs the contract's checks on what was written
+  load_detector_or_throw(o.out);
+  std::printf(
+      "%s/model.onnx (%zu bytes) and model_card.json: input \"image\" [1, 3, %d, %d], "
+      "outputs heatmap, regression, free\n",
+      o.out.c_str(), onnx->size(), model->net.input_px, model->net.input_px);
+}
+
 }  // namespace
 
 void add_perception_commands(CLI::App& app) {
@@ -173,8 +220,11 @@ void add_perception_commands(CLI::App& app) {
   auto e = std::make_shared<EvalOptions>();
   CLI::App* ev = p->add_subcommand(
       "eval", "Measure perception modes against the labels of frames of (unseen) houses");
-  ev->add_option("--scenes", e->scenes, "Houses, a generator range gen:FIRST-LAST")
+  ev->add_option("--scenes", e->scenes,
+                 "Houses, as cogddn eval takes scenes: a generator range gen:FIRST-LAST, a folder "
+                 "of ProcTHOR house files, a houses.jsonl[.gz] collection or one house file")
       ->capture_default_str();
+  ev->add_option("--asset-db", e->asset_db, "ProcTHOR's asset-database.json, for ProcTHOR houses");
   ev->add_option("--frames", e->frames, "Frames to render")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
@@ -203,6 +253,13 @@ void add_perception_commands(CLI::App& app) {
   tr->prefix_command();
   tr->set_help_flag();
   tr->callback([tr] { run_train(tr->remaining()); });
+
+  auto x = std::make_shared<OnnxOptions>();
+  CLI::App* xo = p->add_subcommand(
+      "export-onnx", "Write a detector model folder as ONNX (the contract of docs/perception.md)");
+  xo->add_option("--detector", x->detector, "Model folder (default: the one shipped in assets/)");
+  xo->add_option("-o,--out", x->out, "Folder for model.onnx and model_card.json")->required();
+  xo->callback([x] { run_export_onnx(*x); });
 
   auto c = std::make_shared<CocoOptions>();
   CLI::App* co = p->add_subcommand("coco", "Export a dataset's labels as COCO JSON");

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Fails when a C++ file of the project does not match .clang-format (clang-format-14, as
-# Debian 12 ships it). `scripts/check_format.sh --fix` rewrites them instead.
+# Debian 12 ships it), new files included. `scripts/check_format.sh --fix` rewrites them instead.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-mapfile -t files < <(git ls-files -- '*.cpp' '*.h' | grep -E '^(core|sim|web|studio|cli|train|tests|bench|fuzz)/')
+mapfile -t files < <(git ls-files --cached --others --exclude-standard -- '*.cpp' '*.h' | grep -E '^(core|sim|web|studio|cli|train|tests|bench|fuzz)/')
 if [ "${1:-}" = "--fix" ]; then
   clang-format-14 -i "${files[@]}"
   exit 0

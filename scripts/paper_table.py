@@ -139,8 +139,8 @@ def markdown(main, exact, learned, ablations, reflection, real, wall_s):
             md.append("| %s | %s | %s | %.2f | %.2f |\n" % (
                 SHORT[cell], pct(p["solvable_share"]), pct(p["start_satisfied_share"]),
                 p["median_geodesic_m"], p["p90_geodesic_m"]))
-    md.append("\nAblations, %s episodes per cell, on the same episodes:\n\n" %
-              episodes_of(ablations[0]))
+    md.append("\nAblations, %s episodes per cell, on the same episodes; the agent reads %s:\n\n" %
+              (episodes_of(ablations[0]), ablations[0]["reads"]))
     md.append(header(["Row"]))
     for r in ablations:
         md.append("| %s | %s |\n" % (r["label"], cells_line(r)))
@@ -148,8 +148,9 @@ def markdown(main, exact, learned, ablations, reflection, real, wall_s):
     per_round = "/".join(str(n) for n in sorted(
         {c["episodes"] // rounds for c in reflection["cells"].values()}))
     md.append("\nReflection rounds (%s episodes per cell and round; the knowledge base grows "
-              "with each round's reflections):\n\n| Round | Episodes | NSR | SPL | SSR |\n"
-              "|---:|---:|---:|---:|---:|\n" % per_round)
+              "with each round's reflections; the agent reads %s):\n\n"
+              "| Round | Episodes | NSR | SPL | SSR |\n|---:|---:|---:|---:|---:|\n" %
+              (per_round, reflection["reads"]))
     for rd in reflection["rounds"]:
         o = rd["overall"]
         md.append("| %d | %d | %s | %s | %s |\n" % (rd["round"], o["episodes"], pct(o["nsr"]),
@@ -157,9 +158,10 @@ def markdown(main, exact, learned, ablations, reflection, real, wall_s):
     md.append("\n![NSR, SPL and SSR per reflection round](results/reflection.png)\n")
     c = real["cells"]["unseen-unseen"]
     md.append("\nReal ProcTHOR houses (the four of `houses_20`, unseen instructions), reported "
-              "apart: %d episodes, NSR %s, SPL %s, SSR %s.\n" % (
-                  c["episodes"], pct(c["nsr"]), pct(c["spl"]), pct(c["ssr"])))
-    md.append("\n`scripts/paper_table.sh` took %.0f min here (2 cores).\n" % (wall_s / 60))
+              "apart: %d episodes, NSR %s, SPL %s, SSR %s; the agent reads %s.\n" % (
+                  c["episodes"], pct(c["nsr"]), pct(c["spl"]), pct(c["ssr"]), real["reads"]))
+    md.append("\nThe evaluations of `scripts/paper_table.sh` took %.0f min here (2 cores), not "
+              "counting the expert knowledge-base builds.\n" % (wall_s / 60))
     return "".join(md)
 
 

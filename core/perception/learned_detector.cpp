@@ -11,11 +11,46 @@ namespace cogddn::core {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr const char* kOnnxOutputs[] = {"heatmap", "regression", "free"};
+
+// A user's network is run once on a grey image: each output must exist and have the
+// contract's size, so a wrong model fails at load time with what differs.
+Status check_onnx_outputs(const DetectorModel& model) {
+  const std::string path = model.dir + "/model.onnx";
+  try {
+    cv::dnn::Net net = cv::dnn::readNetFromONNX(model.onnx);
+    const int px = model.net.input_px, dims[4] = {1, 3, px, px};
+    net.setInput(cv::Mat(4, dims, CV_32F, cv::Scalar(0.5)));
+    std::vector<cv::Mat> outs;
+    const std::vector<std::string> names(std::begin(kOnnxOutputs), std::end(kOnnxOutputs));
+    for (const std::string& name : names)
+      if (net.getLayerId(name) < 0)
+        return Error{path, "has no output named \"" + name +
+                               "\" (the contract: heatmap, regression, free; docs/perception.md)"};
+    net.forward(outs, names);
+    const size_t grid = size_t(model.net.grid()) * size_t(model.net.grid());
+    const size_t want[3] = {size_t(model.net.classes) * grid, size_t(kRegressionChannels) * grid,
+                            size_t(kFreeBins)};
+    for (size_t k = 0; k < 3; ++k)
+      if (outs[k].total() != want[k])
+        return Error{path, std::string("output \"") + kOnnxOutputs[k] + "\" holds " +
+                               std::to_string(outs[k].total()) + " values, the card's net needs " +
+                               std::to_string(want[k])};
+  } catch (const cv::Exception& e) {
+    return Error{path, std::string("OpenCV cannot run it: ") + e.what()};
+  }
+  return Ok{};
+}
+
+}  // namespace
+
 Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::string& dir) {
   if (!fs::is_directory(dir))
     return Error{dir,
-                 "is not a folder (a detector model folder holds "
-                 "model.cfg, model.weights, model_card.json)"};
+                 "is not a folder (a detector model folder holds model_card.json and either "
+                 "model.cfg with model.weights, or model.onnx)"};
   auto model = std::make_shared<DetectorModel>();
   model->dir = dir;
   const std::string card_path = dir + "/model_card.json";
@@ -27,8 +62,11 @@ Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::stri
       return Error{card_path, "format is not \"cogddn-detector\""};
     const Json& net = model->card.at("net");
     const int classes = net.at("classes").get<int>();
-    model->net =
-        make_detector_net(classes, net.at("width").get<int>(), net.at("input_px").get<int>());
+    const int input_px = net.at("input_px").get<int>();
+    if (input_px < 32 || input_px % 32 != 0)
+      return Error{card_path,
+                   "net.input_px must be a multiple of 32, got " + std::to_string(input_px)};
+    model->net = make_detector_net(classes, net.value("width", 12), input_px);
     if (model->card.contains("categories")) {
       for (const Json& c : model->card["categories"])
         model->categories.push_back(c.get<std::string>());
@@ -42,6 +80,13 @@ Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::stri
       model->score_threshold = model->card["decode"].value("score_threshold", 0.3);
   } catch (const std::exception& e) {
     return Error{card_path, e.what()};
+  }
+  if (fs::exists(dir + "/model.onnx")) {
+    auto onnx = read_text_file(dir + "/model.onnx");
+    if (!onnx) return onnx.error();
+    model->onnx.assign(onnx->begin(), onnx->end());
+    if (auto ok = check_onnx_outputs(*model); !ok) return ok.error();
+    return std::shared_ptr<const DetectorModel>(std::move(model));
   }
   auto cfg = read_text_file(dir + "/model.cfg");
   if (!cfg) return cfg.error();
@@ -62,7 +107,9 @@ std::string builtin_detector_dir() {
 std::vector<std::string> fingerprint_differences(const DetectorModel& model,
                                                  const RuntimeFingerprints& runtime) {
   std::vector<std::string> out;
-  const Json fp = model.card.value("fingerprints", Json::object());
+  if (!model.card.contains("fingerprints"))
+    return {"the model card records no fingerprints: what it was trained on cannot be checked"};
+  const Json fp = model.card["fingerprints"];
   const int trained_version = fp.value("generator_version", 0);
   if (trained_version != runtime.generator_version)
     out.push_back("generator version: trained on houses of version " +
@@ -82,13 +129,18 @@ struct LearnedDetector::Net {
 
 LearnedDetector::LearnedDetector(std::shared_ptr<const DetectorModel> model)
     : model_(std::move(model)), net_(std::make_unique<Net>()) {
-  net_->dnn = cv::dnn::readNetFromDarknet(model_->cfg, model_->weights);
+  if (!model_->onnx.empty()) {
+    net_->dnn = cv::dnn::readNetFromONNX(model_->onnx);
+    net_->outputs.assign(std::begin(kOnnxOutputs), std::end(kOnnxOutputs));
+  } else {
+    net_->dnn = cv::dnn::readNetFromDarknet(model_->cfg, model_->weights);
+    // OpenCV's Darknet importer names a convolution's layer "conv_<index>".
+    for (int layer :
+         {model_->net.heatmap_layer, model_->net.regression_layer, model_->net.free_layer})
+      net_->outputs.push_back("conv_" + std::to_string(layer));
+  }
   net_->dnn.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   net_->dnn.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
-  // OpenCV's Darknet importer names a convolution's layer "conv_<index>".
-  for (int layer :
-       {model_->net.heatmap_layer, model_->net.regression_layer, model_->net.free_layer})
-    net_->outputs.push_back("conv_" + std::to_string(layer));
 }
 
 LearnedDetector::~LearnedDetector() = default;

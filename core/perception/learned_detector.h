@@ -1,7 +1,8 @@
 // The learned detector at run time: a model folder written by `cogddn perception train`
-// (model.cfg and model.weights in Darknet's format, model_card.json), run through OpenCV's
-// dnn module on the RGB image alone; no libtorch, no depth, no instance ids. The heads decode
-// to detections with scores, 3D boxes in the level camera frame and the free floor ahead
+// (model.cfg and model.weights in Darknet's format, model_card.json), or a user's model.onnx
+// with a model_card.json (the contract of onnx_export.h, docs/perception.md), run through
+// OpenCV's dnn module on the RGB image alone; no libtorch, no depth, no instance ids. The heads
+// decode to detections with scores, 3D boxes in the level camera frame and the free floor ahead
 // (detector_heads.h).
 #pragma once
 
@@ -25,13 +26,15 @@ struct DetectorModel {
   std::string dir;
   Json card;
   DetectorNetSpec net;
-  std::vector<std::string> categories;  // heatmap channel -> category
-  double score_threshold = 0.3;         // the card's operating point
-  std::vector<unsigned char> cfg, weights;
+  std::vector<std::string> categories;      // heatmap channel -> category
+  double score_threshold = 0.3;             // the card's operating point
+  std::vector<unsigned char> cfg, weights;  // Darknet's files
+  std::vector<unsigned char> onnx;          // or model.onnx (then cfg and weights are empty)
 };
 
 // Reads and checks a model folder; errors name the file and what is wrong (a missing file, a
-// card of another format, weights that do not fit the card's net).
+// card of another format, weights that do not fit the card's net, an ONNX model whose
+// outputs are not the contract's).
 Result<std::shared_ptr<const DetectorModel>> load_detector_model(const std::string& dir);
 
 // The model shipped in assets/ (assets/perception/detector).

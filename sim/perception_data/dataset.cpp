@@ -84,6 +84,7 @@ core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit) {
   fspec.mesh_models = spec.mesh_models;
   fspec.camera.width = fspec.camera.height = spec.image_px;
   fspec.single_threaded_gl = true;
+  fspec.asset_db = spec.asset_db;
   auto factory = RunFactory::create(fspec);
   if (!factory) return factory.error();
 
@@ -92,7 +93,9 @@ core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit) {
   std::vector<Walk> walks;
   for (int left = spec.frames, k = 0; left > 0; ++k) {
     const int n = std::min(left, spec.frames_per_walk);
-    walks.push_back({spec.first_seed + draw.below(spec.last_seed - spec.first_seed + 1), k, n});
+    const uint64_t houses = spec.house_refs.empty() ? spec.last_seed - spec.first_seed + 1
+                                                    : uint64_t(spec.house_refs.size());
+    walks.push_back({(spec.house_refs.empty() ? spec.first_seed : 0) + draw.below(houses), k, n});
     left -= n;
   }
   std::stable_sort(walks.begin(), walks.end(),
@@ -101,7 +104,8 @@ core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit) {
   starts.horizons_deg = {-30, 0, 30, 60};
   for (size_t w = 0; w < walks.size();) {
     const uint64_t house = walks[w].house;
-    const std::string ref = house_of(spec, house);
+    const std::string ref =
+        spec.house_refs.empty() ? house_of(spec, house) : spec.house_refs[size_t(house)];
     auto world = (*factory)->world(ref);
     if (!world) return world.error();
     auto env = make_environment(*world, RenderSetup{(*factory)->meshes(), fspec.camera, {true}});

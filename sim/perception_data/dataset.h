@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/common/json_view.h"
 #include "core/common/result.h"
@@ -22,6 +23,10 @@ namespace cogddn::sim {
 
 struct DatasetSpec {
   uint64_t first_seed = 0, last_seed = 199;  // houses gen:first..last (the seen split)
+  // When set, walks draw from these house references (a folder of ProcTHOR houses, a
+  // collection; perception eval only) instead of the generator range.
+  std::vector<std::string> house_refs;
+  std::string asset_db;  // ProcTHOR's asset-database.json, for ProcTHOR houses
   bool hidden_objects = true;
   // The unseen split the range must not touch (cogddn eval's default).
   uint64_t unseen_first = 100000, unseen_last = 100199;
@@ -49,8 +54,8 @@ core::Result<DatasetReport> write_perception_dataset(const DatasetSpec& spec,
                                                      const DatasetProgress& progress = {});
 
 // Renders the frames of the spec's walks in order (spec.out_dir is not used) and hands each
-// to `visit` with the house's seed and reference and the walk's index (consecutive frames of
-// one walk are consecutive steps); stops at the first error.
+// to `visit` with the house's seed (its index with house_refs) and reference and the walk's
+// index (consecutive frames of one walk are consecutive steps); stops at the first error.
 using FrameVisitor = std::function<core::Status(const core::Observation& obs, uint64_t house_seed,
                                                 const std::string& house_ref, int walk)>;
 core::Status walk_frames(const DatasetSpec& spec, const FrameVisitor& visit);

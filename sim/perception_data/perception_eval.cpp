@@ -71,14 +71,16 @@ core::Result<core::Json> evaluate_perception(const PerceptionEvalSpec& spec) {
         return core::Ok{};
       });
   if (!walked) return walked.error();
-  core::Json out = {{"frames", frames},
-                    {"houses", houses.size()},
-                    {"scenes", "gen:" + std::to_string(spec.frames.first_seed) + "-" +
-                                   std::to_string(spec.frames.last_seed)},
-                    {"seed", spec.frames.seed},
-                    {"image_px", spec.frames.image_px},
-                    {"min_pixels", spec.min_pixels},
-                    {"modes", core::Json::object()}};
+  core::Json out = {
+      {"frames", frames},
+      {"houses", houses.size()},
+      {"scenes", spec.scenes.empty() ? "gen:" + std::to_string(spec.frames.first_seed) + "-" +
+                                           std::to_string(spec.frames.last_seed)
+                                     : spec.scenes},
+      {"seed", spec.frames.seed},
+      {"image_px", spec.frames.image_px},
+      {"min_pixels", spec.min_pixels},
+      {"modes", core::Json::object()}};
   for (size_t m = 0; m < modes.size(); ++m) {
     core::Json figures = tallies[m].json();
     if (detectors[m]) {

@@ -34,6 +34,7 @@ struct EvalMode {
 
 struct PerceptionEvalSpec {
   DatasetSpec frames;  // the houses and walks; out_dir unused
+  std::string scenes;  // how the houses were named, for the report ("": frames' range)
   std::vector<EvalMode> modes;
   int min_pixels = 50;
 };

@@ -8,6 +8,7 @@
 #include "core/common/json_view.h"
 
 #include "tests/child_process.h"
+#include "tests/test_paths.h"
 
 namespace cogddn {
 namespace {
@@ -98,13 +99,13 @@ TEST(Cli, ARunThatCannotBeMadeLeavesNoFolder) {
 }
 
 TEST(Cli, ADemandNothingSatisfiesIsRefusedUnlessGoalsAreGiven) {
-  const std::string out = fresh_out("moon");
-  expect_refused(run({"run", "--seed", "3", "--demand", "I want to fly to the moon", "--primitives",
+  const std::string out = fresh_out("horse");
+  expect_refused(run({"run", "--seed", "3", "--demand", "I want to ride a horse", "--primitives",
                       "--out", out}),
                  "nothing in the category table satisfies");
   EXPECT_FALSE(fs::exists(out));
   const Outcome with_goals =
-      run({"run", "--seed", "3", "--demand", "I want to fly to the moon", "--goals", "Television",
+      run({"run", "--seed", "3", "--demand", "I want to ride a horse", "--goals", "Television",
            "--primitives", "--max-steps", "2", "--quiet", "--out", out});
   EXPECT_EQ(with_goals.code, 0) << with_goals.output;
   fs::remove_all(out);
@@ -120,6 +121,42 @@ TEST(LearnedPerception, RunsAnEpisodeFromRgbAloneWithTheShippedModel) {
   const std::string trace = test::read_file_text(out + "/trace.jsonl");
   EXPECT_NE(trace.find("\"modality\":\"RGB (learned detector)\""), std::string::npos);
   EXPECT_NE(trace.find("\"score\":"), std::string::npos) << "no scored detection in 8 steps";
+  fs::remove_all(out);
+}
+
+TEST(LearnedPerception, AKbBuildWithTheLearnedDetectorTagsItsEntriesWithTheModality) {
+  const std::string dir = fresh_out("learned-kb");
+  fs::create_directories(dir);
+  const std::string kb = dir + "/kb.sqlite";
+  const Outcome built = run({"kb", "build", "--kb", kb, "--episodes", "3", "--scenes", "0-9",
+                             "--perception", "learned", "--modality", "rgb", "--no-frames"});
+  ASSERT_EQ(built.code, 0) << built.output;
+  const Outcome listed = run({"kb", "list", "--kb", kb, "--json"});
+  ASSERT_EQ(listed.code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("\"perception\": \"RGB\""), std::string::npos) << listed.output;
+  EXPECT_EQ(listed.output.find("exact ids"), std::string::npos) << listed.output;
+  expect_refused(run({"kb", "build", "--kb", kb, "--episodes", "1", "--modality", "rgbd"}),
+                 "--perception learned only");
+  fs::remove_all(dir);
+}
+
+// perception eval takes scenes as cogddn eval does: here a folder of real ProcTHOR houses.
+TEST(PerceptionEval, MeasuresOnAFolderOfProcthorHouses) {
+  COGDDN_NEEDS_SHARED_DATA();
+  const std::string out = fresh_out("perception-eval-real");
+  const std::string houses = test::shared_data("procthor/houses/zhiyuan-gao_procthor/houses_20");
+  const Outcome o = run({"perception", "eval", "--scenes", houses, "--asset-db",
+                         test::shared_data("procthor/databases/asset-database.json"), "--frames",
+                         "40", "--modes", "oracle", "--out", out});
+  ASSERT_EQ(o.code, 0) << o.output;
+  auto j = core::read_json_file(out + "/perception_eval.json");
+  ASSERT_TRUE(j.ok()) << j.error().message();
+  EXPECT_EQ((*j)["frames"], 40);
+  EXPECT_EQ((*j)["scenes"], houses);
+  EXPECT_GE((*j)["houses"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ((*j)["mean_ap50"].get<double>(), 1.0);  // oracle: every box exact
+  expect_refused(run({"perception", "eval", "--scenes", out + "/nowhere", "--out", out + "/x"}),
+                 "nowhere");
   fs::remove_all(out);
 }
 

@@ -65,6 +65,24 @@ void BM_TrainOnDefaultDemands(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainOnDefaultDemands)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// What a process pays for the default matcher once another has trained it (matcher_cache).
+void BM_ReadDefaultMatcherFromCache(benchmark::State& state) {
+  auto train = InstructionSet::builtin_seen(CategoryTable::builtin());
+  if (!train || matcher_cache_dir().empty()) {
+    state.SkipWithError("no training data or no matcher cache");
+    return;
+  }
+  if (!DemandMatcher::train_cached(*train, CategoryTable::builtin()).ok()) {
+    state.SkipWithError("training failed");
+    return;
+  }
+  for (auto _ : state) {
+    auto m = DemandMatcher::train_cached(*train, CategoryTable::builtin());
+    benchmark::DoNotOptimize(m.ok());
+  }
+}
+BENCHMARK(BM_ReadDefaultMatcherFromCache)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 // Every call a demand the cache does not hold (241 validation demands, 16 remembered).
 void BM_AnalyzeNewDemand(benchmark::State& state) {
   const DemandMatcher& m = ddn_matcher();

@@ -1,7 +1,9 @@
 // cogddn match "demand" [--train FILE] [--visible A,B,...]   and   cogddn match eval
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "core/common/clock.h"
@@ -25,6 +27,9 @@ struct EvalOptions {
   std::string test;
   std::string baseline;  // "" or "tfidf"
   int cv_folds = 0;
+  std::string json;    // the figures as JSON
+  std::string misses;  // the learned matcher's wrong top-1 demands, JSON lines
+  bool table_affordances_only = false;
 };
 
 core::InstructionSet load_set(const std::string& spec, const core::CategoryTable& table) {
@@ -44,10 +49,10 @@ void run_match(const MatchOptions& o) {
   const core::CategoryTable& table = core::CategoryTable::builtin();
   const core::InstructionSet train = load_set(o.train, table);
   const auto start = core::SteadyClock::now();
-  auto trained = core::DemandMatcher::train(train, table);
+  auto trained = core::DemandMatcher::train_cached(train, table);
   if (!trained) throw CommandError{trained.error().message()};
   const core::DemandMatcher& matcher = *trained;
-  std::printf("trained on %s (%zu instructions) in %.2f s; threshold %.2f\n",
+  std::printf("matcher trained on %s (%zu instructions), ready in %.2f s; threshold %.2f\n",
               train.source().c_str(), train.size(), seconds_since(start), matcher.threshold());
   std::printf("demand: \"%s\"\n", o.demand.c_str());
 
@@ -79,6 +84,55 @@ void print_row(const char* method, const core::MatchCounts& c) {
               c.refusal_precision(), c.refusal_recall(), c.matched_right(), c.threshold());
 }
 
+using Rows = std::vector<std::pair<const char*, core::MatchCounts>>;
+
+void write_figures(const EvalOptions& o, const core::InstructionSet& train,
+                   const core::InstructionSet& test, const Rows& rows) {
+  nlohmann::json j = {{"train", train.source()}, {"train_instructions", train.size()}};
+  if (o.cv_folds)
+    j["cv_folds"] = o.cv_folds;
+  else
+    j["test"] = test.source(), j["test_instructions"] = test.size();
+  for (const auto& [name, c] : rows)
+    j["methods"].push_back({{"method", name},
+                            {"top1", c.top1()},
+                            {"recall_at_3", c.recall_at_3()},
+                            {"refusal_precision", c.refusal_precision()},
+                            {"refusal_recall", c.refusal_recall()},
+                            {"matched_right", c.matched_right()},
+                            {"threshold", c.threshold()}});
+  std::ofstream out(o.json);
+  out << j.dump(1) << "\n";
+  if (!out) throw CommandError{"match eval: cannot write --json " + o.json};
+}
+
+// One line per test demand whose best category is no answer: what was wanted, the top 3.
+void write_misses(const std::string& path, const core::InstructionSet& train,
+                  const core::InstructionSet& test, const core::CategoryTable& table,
+                  const core::MatcherOptions& options) {
+  if (test.size() == 0) throw CommandError{"match eval: --misses needs --test"};
+  auto matcher = core::DemandMatcher::train(train, table, options);
+  if (!matcher) throw CommandError{matcher.error().message()};
+  std::ofstream out(path);
+  size_t n = 0;
+  for (const core::Instruction& ins : test.items()) {
+    const core::DemandAnalysis a = matcher->analyze(ins.text);
+    if (a.ranked.empty() || std::find(ins.categories.begin(), ins.categories.end(),
+                                      a.ranked.front().category) != ins.categories.end())
+      continue;
+    nlohmann::json top = nlohmann::json::array();
+    for (size_t k = 0; k < 3 && k < a.ranked.size(); ++k)
+      top.push_back({{"category", a.ranked[k].category},
+                     {"score", a.ranked[k].score},
+                     {"attribute", a.ranked[k].attribute}});
+    out << nlohmann::json{{"demand", ins.text}, {"answers", ins.categories}, {"top3", top}}.dump()
+        << "\n";
+    ++n;
+  }
+  if (!out) throw CommandError{"match eval: cannot write --misses " + path};
+  std::printf("%zu misses of %zu written to %s\n", n, test.size(), path.c_str());
+}
+
 void run_eval(const EvalOptions& o) {
   const core::CategoryTable& table = core::CategoryTable::builtin();
   if (!o.baseline.empty() && o.baseline != "tfidf")
@@ -88,7 +142,8 @@ void run_eval(const EvalOptions& o) {
   if (o.cv_folds != 0 && !o.test.empty())
     throw CommandError{"match eval: --cv cross-validates inside --train; drop --test"};
   const core::InstructionSet train = load_set(o.train, table);
-  const core::MatcherOptions options;
+  core::MatcherOptions options;
+  options.extra_attributes = !o.table_affordances_only;
   std::vector<std::pair<const char*, core::MatchMethod>> methods = {
       {"learned (linear+WordNet)", core::MatchMethod::Learned}};
   if (o.baseline == "tfidf")
@@ -124,6 +179,8 @@ void run_eval(const EvalOptions& o) {
   std::printf("%-26s %6s %9s %10s %10s %14s %10s\n", "method", "top-1", "recall@3", "refusal-P",
               "refusal-R", "matched-right", "threshold");
   for (const auto& [name, counts] : rows) print_row(name, counts);
+  if (!o.json.empty()) write_figures(o, train, test, rows);
+  if (!o.misses.empty()) write_misses(o.misses, train, test, table, options);
 }
 
 }  // namespace
@@ -152,6 +209,13 @@ void add_match_commands(CLI::App& app) {
   eval->add_option("--cv", eo->cv_folds,
                    "Cross-validate with K folds inside --train instead of --test")
       ->check(CLI::Range(2, 100));
+  eval->add_flag("--table-affordances-only", eo->table_affordances_only,
+                 "Attributes from the category table alone, not assets/attributes.json (an "
+                 "ablation)");
+  eval->add_option("--json", eo->json, "Also write the figures to this JSON file");
+  eval->add_option("--misses", eo->misses,
+                   "Write the test demands whose best category is no answer (JSON lines: the "
+                   "demand, its answers, the top 3)");
   eval->callback([eo] { run_eval(*eo); });
 
   match->callback([match, mo] {

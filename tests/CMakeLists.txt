@@ -66,6 +66,9 @@ if(DEBIAN_PYTHON3)
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python;COGDDN_EXE=$<TARGET_FILE:cogddn>")
   add_test(NAME python.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.sh)
   set_tests_properties(python.install PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHON=${DEBIAN_PYTHON3}")
+  # assets/demands.json is what scripts/compose_demands.py makes of assets/demand_sources/
+  add_test(NAME demand_set.composed
+           COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/compose_demands.py --check)
 endif()
 
 # A sharded evaluation on a real single-node Slurm started by the test (tests/slurm).

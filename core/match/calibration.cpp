@@ -13,10 +13,13 @@ std::vector<CalibrationRow> calibration_rows(const CategoryEvidence& e) {
   const double best_linear = n ? *std::max_element(e.linear.begin(), e.linear.end()) : 0;
   const double best_description =
       n ? *std::max_element(e.description.begin(), e.description.end()) : 0;
+  const double best_attribute = n ? *std::max_element(e.attribute.begin(), e.attribute.end()) : 0;
   std::vector<CalibrationRow> rows(n);
   for (size_t c = 0; c < n; ++c)
-    rows[c] = {e.linear[c],         e.linear[c] - best_linear, e.neighbour_max[c],
-               e.neighbour_vote[c], e.description[c],          e.description[c] - best_description};
+    rows[c] = {e.linear[c],        e.linear[c] - best_linear,
+               e.neighbour_max[c], e.neighbour_vote[c],
+               e.description[c],   e.description[c] - best_description,
+               e.attribute[c],     e.attribute[c] - best_attribute};
   return rows;
 }
 

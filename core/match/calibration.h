@@ -1,6 +1,7 @@
 // Turns a category's evidence into the probability that the category satisfies the demand:
 // a logistic regression over a few evidence features (the classifier's score and its gap to
-// the best, the nearest-instruction scores, the description similarity), fitted on
+// the best, the nearest-instruction scores, the description and attribute similarities and
+// their gaps to the best), fitted on
 // held-out folds so that the probabilities are honest about instructions never trained on.
 #pragma once
 
@@ -12,7 +13,7 @@
 
 namespace cogddn::core {
 
-constexpr int kCalibrationFeatures = 6;
+constexpr int kCalibrationFeatures = 8;
 using CalibrationRow = std::array<double, kCalibrationFeatures>;
 
 // One row per category, in table order.
@@ -27,6 +28,7 @@ class Calibrator {
   double probability(const CalibrationRow& row) const;
   // Feature weights, then the bias.
   const std::array<double, kCalibrationFeatures + 1>& weights() const { return weights_; }
+  void set_weights(const std::array<double, kCalibrationFeatures + 1>& w) { weights_ = w; }
 
  private:
   std::array<double, kCalibrationFeatures + 1> weights_{};

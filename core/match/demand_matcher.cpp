@@ -9,8 +9,10 @@
 #include <mutex>
 #include <numeric>
 #include <span>
+#include <thread>
 
 #include "core/common/rng.h"
+#include "core/match/category_attributes.h"
 #include "core/match/wordnet.h"
 
 namespace cogddn::core {
@@ -67,10 +69,20 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
   FeatureOptions features = opts.features;
   if (!wordnet) features.lemmas = false;
   const TextFeaturizer featurizer(features, wordnet);
-  for (const Instruction& ins : train.items())
-    data.instruction_terms.push_back(featurizer.terms(ins.text));
-  for (const Category& c : table.all())
-    data.description_terms.push_back(featurizer.terms(category_description(c)));
+  const NegationParser negation(table, wordnet);
+  // as at answer time, the words that name a ruled-out category teach nothing
+  for (const Instruction& ins : train.items()) {
+    const Exclusion ex = negation.parse(ins.text);
+    data.instruction_terms.push_back(featurizer.terms(ex.categories.empty() ? ins.text : ex.rest));
+  }
+  auto attributes = category_attributes(table, opts.extra_attributes);
+  if (!attributes) return attributes.error();
+  for (const Category& c : table.all()) {
+    const std::vector<std::string>& phrases = (*attributes)[size_t(c.index)];
+    data.description_terms.push_back(featurizer.terms(category_description(c, phrases)));
+    data.attribute_terms.emplace_back();
+    for (const std::string& a : phrases) data.attribute_terms.back().push_back(featurizer.terms(a));
+  }
 
   DemandMatcher m;
   m.options_ = opts;
@@ -89,15 +101,25 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
   std::vector<int> fold_of(n);
   for (size_t k = 0; k < n; ++k) fold_of[order[k]] = int(k % size_t(folds));
 
+  // The fold models and the model that answers (all the data) are independent: one thread
+  // each. Every fold writes only its own instructions' rows.
   std::vector<std::vector<CalibrationRow>> heldout_rows(n);
-  for (int f = 0; f < folds; ++f) {
-    std::vector<size_t> rows, held;
-    for (size_t i = 0; i < n; ++i) (fold_of[i] == f ? held : rows).push_back(i);
-    const BaseScorer scorer = BaseScorer::train(data, rows, featurizer, opts.scorer);
-    for (size_t i : held)
-      heldout_rows[i] =
-          calibration_rows(scorer.evidence(scorer.vectorize(data.instruction_terms[i])));
-  }
+  std::vector<size_t> every(n);
+  std::iota(every.begin(), every.end(), size_t(0));
+  std::thread answering(
+      [&] { m.scorer_ = BaseScorer::train(data, every, featurizer, opts.scorer); });
+  std::vector<std::thread> fold_threads;
+  for (int f = 0; f < folds; ++f)
+    fold_threads.emplace_back([&, f] {
+      std::vector<size_t> rows, held;
+      for (size_t i = 0; i < n; ++i) (fold_of[i] == f ? held : rows).push_back(i);
+      const BaseScorer scorer = BaseScorer::train(data, rows, featurizer, opts.scorer);
+      for (size_t i : held)
+        heldout_rows[i] =
+            calibration_rows(scorer.evidence(scorer.vectorize(data.instruction_terms[i])));
+    });
+  for (std::thread& t : fold_threads) t.join();
+  answering.join();
   std::vector<CalibrationRow> all_rows;
   std::vector<uint8_t> labels;
   for (size_t i = 0; i < n; ++i)
@@ -133,40 +155,54 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
                  0.5 * (double(right_neg) / double(std::max<size_t>(1, negative.size())) +
                         double(right_pos) / double(std::max<size_t>(1, positive.size())))};
 
-  // the model that answers: all the data
-  std::vector<size_t> every(n);
-  std::iota(every.begin(), every.end(), size_t(0));
-  m.scorer_ = BaseScorer::train(data, every, featurizer, opts.scorer);
-
   m.attributes_of_.resize(table.size());
   std::map<std::string, size_t> attribute_index;
   for (const Category& c : table.all())
-    for (const std::string& a : c.affordances) {
+    for (const std::string& a : (*attributes)[size_t(c.index)]) {
       auto [it, added] = attribute_index.emplace(a, m.attributes_.size());
       if (added) m.attributes_.push_back({a, m.scorer_.vectorize(featurizer.terms(a))});
       m.attributes_of_[size_t(c.index)].push_back(it->second);
     }
-  m.cache_ = std::make_shared<Cache>();
+  m.negation_ = negation;
+  m.new_cache();
   return m;
+}
+
+void DemandMatcher::new_cache() {
+  cache_ = std::make_shared<Cache>();
 }
 
 // [SECTION] analysis ------------------------------------------------------------------
 
-std::vector<double> DemandMatcher::probabilities(std::string_view demand) const {
-  const SparseVector x = scorer_.vectorize(scorer_.featurizer().terms(demand));
-  std::vector<double> p;
-  for (const CalibrationRow& row : calibration_rows(scorer_.evidence(x)))
-    p.push_back(calibrator_.probability(row));
-  return p;
+DemandMatcher::Scored DemandMatcher::score(std::string_view demand) const {
+  // a category the demand rules out by name neither scores nor lends its words
+  Exclusion ex = negation_.parse(demand);
+  const std::string_view text = ex.categories.empty() ? demand : std::string_view(ex.rest);
+  const SparseVector x = scorer_.vectorize(scorer_.featurizer().terms(text));
+  const CategoryEvidence evidence = scorer_.evidence(x);
+  Scored s;
+  for (const CalibrationRow& row : calibration_rows(evidence))
+    s.probability.push_back(calibrator_.probability(row));
+  for (int c : ex.categories) s.probability[size_t(c)] = 0;
+  s.attribute = evidence.attribute_index;
+  s.excluded = std::move(ex.categories);
+  return s;
 }
 
 DemandAnalysis DemandMatcher::analyze_uncached(std::string_view demand) const {
-  const std::vector<double> p = probabilities(demand);
+  const Scored scored = score(demand);
+  const std::vector<double>& p = scored.probability;
   DemandAnalysis a;
   std::vector<size_t> order(p.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return p[x] > p[y]; });
-  for (size_t c : order) a.ranked.push_back({names_[c], p[c]});
+  for (size_t c : order) {
+    const int att = scored.attribute[c];
+    a.ranked.push_back(
+        {names_[c], p[c],
+         att < 0 ? std::string() : attributes_[attributes_of_[c][size_t(att)]].text});
+  }
+  for (int c : scored.excluded) a.excluded.push_back(names_[size_t(c)]);
   if (order.empty()) return a;
 
   // P: the affordances shared by the leading candidates, weighted by their scores and by
@@ -209,15 +245,15 @@ MatchResult DemandMatcher::match(std::string_view demand,
                                  const std::vector<std::string>& visible_categories) const {
   MatchResult r;
   r.analysis = analyze(demand);
-  std::map<std::string_view, double> score_of;
-  for (const CategoryScore& s : r.analysis.ranked) score_of[s.category] = s.score;
+  std::map<std::string_view, const CategoryScore*> score_of;
+  for (const CategoryScore& s : r.analysis.ranked) score_of[s.category] = &s;
 
   const MatchedObject* closest = nullptr;
   std::vector<MatchedObject> in_view;
   for (size_t i = 0; i < visible_categories.size(); ++i) {
     auto it = score_of.find(visible_categories[i]);
     if (it == score_of.end()) continue;
-    in_view.push_back({i, visible_categories[i], it->second});
+    in_view.push_back({i, visible_categories[i], it->second->score});
   }
   std::stable_sort(
       in_view.begin(), in_view.end(),
@@ -235,9 +271,12 @@ MatchResult DemandMatcher::match(std::string_view demand,
                                        format_score(r.analysis.ranked.front().score) + ")";
   if (!r.matched.empty()) {
     std::string fits;
-    for (size_t k = 0; k < r.matched.size() && k < 3; ++k)
+    for (size_t k = 0; k < r.matched.size() && k < 3; ++k) {
+      const std::string& via = score_of.at(r.matched[k].category)->attribute;
       fits += (k ? (k + 1 == std::min<size_t>(r.matched.size(), 3) ? " and " : ", ") : "") +
-              r.matched[k].category + " (" + format_score(r.matched[k].score) + ")";
+              r.matched[k].category + " (" + format_score(r.matched[k].score) +
+              (via.empty() ? "" : ": " + via) + ")";
+    }
     r.explanation = "The demand implies " +
                     (implies.empty() ? std::string("no listed affordance") : implies) +
                     ". In view, " + fits + (r.matched.size() == 1 ? " fits" : " fit") +
@@ -248,6 +287,12 @@ MatchResult DemandMatcher::match(std::string_view demand,
                     format_score(threshold_) + "; the demand calls for " + wanted + ".";
   } else {
     r.explanation = "Nothing known is in view; the demand calls for " + wanted + ".";
+  }
+  if (!r.analysis.excluded.empty()) {
+    std::string names;
+    for (size_t k = 0; k < r.analysis.excluded.size(); ++k)
+      names += (k ? ", " : "") + r.analysis.excluded[k];
+    r.explanation += " It rules out " + names + ".";
   }
   return r;
 }

@@ -16,6 +16,7 @@
 #include "core/match/calibration.h"
 #include "core/match/features.h"
 #include "core/match/instruction_set.h"
+#include "core/match/negation.h"
 #include "core/match/refusal_cases.h"
 
 namespace cogddn::core {
@@ -25,9 +26,11 @@ struct MatcherOptions {
   bool use_wordnet = true;  // lemmas and related words; off: lower-case tokens only
   FeatureOptions features;
   BaseScorerOptions scorer;
-  int calibration_folds = 4;  // held-out folds that fit the calibration and the threshold
+  int calibration_folds = 2;  // held-out folds that fit the calibration and the threshold
   RefusalCaseOptions refusal;
   int max_attributes = 4;
+  bool extra_attributes = true;  // assets/attributes.json beside the table's affordances
+  // (a new field must join the matcher cache key, matcher_cache.cpp)
   uint64_t seed = 1;  // fold assignment and SGD order
 };
 
@@ -35,11 +38,13 @@ struct MatcherOptions {
 struct CategoryScore {
   std::string category;
   double score = 0;
+  std::string attribute;  // the category's affordance closest to the demand's words ("": none)
 };
 
 struct DemandAnalysis {
   std::vector<std::string> attributes;  // P: affordances of the categories the demand implies
   std::vector<CategoryScore> ranked;    // T: every category, best first
+  std::vector<std::string> excluded;    // categories the demand rules out by name ("not the bed")
 };
 
 struct MatchedObject {
@@ -68,6 +73,11 @@ class DemandMatcher {
   // (fewer than 4 instructions), names a category the table lacks, or WordNet is missing.
   static Result<DemandMatcher> train(const InstructionSet& train, const CategoryTable& table,
                                      const MatcherOptions& opts = {});
+  // As train(), but reuses what this same build trained on the same data, table and options
+  // before (a file in matcher_cache_dir()): training on thousands of instructions takes
+  // seconds, and every process that runs an agent needs the matcher.
+  static Result<DemandMatcher> train_cached(const InstructionSet& train, const CategoryTable& table,
+                                            const MatcherOptions& opts = {});
 
   // The attributes and every category's score. Remembers the last few demands, so calling
   // it (or match()) every step with the same demand costs a lookup. Thread-safe.
@@ -87,7 +97,15 @@ class DemandMatcher {
     SparseVector vector;
   };
 
-  std::vector<double> probabilities(std::string_view demand) const;
+  struct Scored {
+    std::vector<double> probability;  // per category, table order
+    std::vector<int> attribute;       // the closest affordance of each (-1: none)
+    std::vector<int> excluded;        // ruled out by name; their probability is 0
+  };
+  Scored score(std::string_view demand) const;
+  std::string save() const;
+  void new_cache();  // an empty cache of recent analyses
+  static DemandMatcher load(std::string_view bytes, const CategoryTable& table);
   DemandAnalysis analyze_uncached(std::string_view demand) const;
 
   MatcherOptions options_;
@@ -96,10 +114,15 @@ class DemandMatcher {
   std::vector<Attribute> attributes_;
   std::map<std::string, size_t, std::less<>> index_;  // category name -> table index
   BaseScorer scorer_;
+  NegationParser negation_;
   Calibrator calibrator_;
   double threshold_ = 0.5;
   MatcherTraining training_;
   std::shared_ptr<Cache> cache_;
 };
+
+// Where train_cached keeps trained matchers: $COGDDN_MATCHER_CACHE ("off": nowhere), else
+// $XDG_CACHE_HOME/cogddn/matcher, else ~/.cache/cogddn/matcher.
+std::string matcher_cache_dir();
 
 }  // namespace cogddn::core

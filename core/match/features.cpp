@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/common/binary_io.h"
 #include "core/match/text.h"
 #include "core/match/wordnet.h"
 
@@ -18,6 +19,35 @@ void add_term(std::map<std::string, double>& terms, const std::string& term, dou
 }
 
 }  // namespace
+
+void write_sparse(BinaryWriter& w, const SparseVector& v) {
+  w.pod(uint64_t(v.size()));
+  for (const auto& [id, value] : v) w.pod(id), w.pod(value);
+}
+
+SparseVector read_sparse(BinaryReader& r) {
+  SparseVector v(size_t(r.pod<uint64_t>()));
+  for (auto& [id, value] : v) id = r.pod<uint32_t>(), value = r.pod<float>();
+  return v;
+}
+
+void TextFeaturizer::save(BinaryWriter& w) const {
+  w.pod(options_);
+  w.pod(uint64_t(vocabulary_.size()));
+  for (const auto& [term, id] : vocabulary_) w.str(term), w.pod(id);
+  w.pods(idf_);
+}
+
+void TextFeaturizer::load(BinaryReader& r, const WordNet* wordnet) {
+  options_ = r.pod<FeatureOptions>();
+  wordnet_ = wordnet;
+  vocabulary_.clear();
+  for (auto n = r.pod<uint64_t>(); n > 0; --n) {
+    std::string term = r.str();
+    vocabulary_.emplace(std::move(term), r.pod<uint32_t>());
+  }
+  idf_ = r.pods<float>();
+}
 
 double dot(const SparseVector& a, const SparseVector& b) {
   double sum = 0;

@@ -13,12 +13,18 @@
 
 namespace cogddn::core {
 
+class BinaryReader;
+class BinaryWriter;
 class WordNet;
 
 // (feature id, value), ids ascending.
 using SparseVector = std::vector<std::pair<uint32_t, float>>;
 // A text's weighted terms before any vocabulary: (term, weight in (0, 1]), terms ascending.
 using TermBag = std::vector<std::pair<std::string, double>>;
+
+// Sparse vectors in a cache file (binary_io.h).
+void write_sparse(BinaryWriter& w, const SparseVector& v);
+SparseVector read_sparse(BinaryReader& r);
 
 // Dot product of two id-sorted sparse vectors.
 double dot(const SparseVector& a, const SparseVector& b);
@@ -57,6 +63,10 @@ class TextFeaturizer {
   SparseVector vectorize(std::string_view text) const { return vectorize(terms(text)); }
 
   size_t dimension() const { return idf_.size(); }
+
+  // The fitted vocabulary and options, for the matcher's cache; `wordnet` as the constructor's.
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r, const WordNet* wordnet);
 
  private:
   FeatureOptions options_;

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <span>
 
+#include "core/common/binary_io.h"
 #include "core/common/rng.h"
 #include "core/match/logistic.h"
 
@@ -74,6 +75,20 @@ LinearModel LinearModel::train(const std::vector<LabelledVector>& examples, size
   for (size_t i = 0; i < v.size(); ++i) m.weights_[i] = float(v[i] * scale);
   m.bias_ = std::move(bias);
   return m;
+}
+
+void LinearModel::save(BinaryWriter& w) const {
+  w.pod(classes_), w.pod(dimension_), w.pod(loss_);
+  w.pods(weights_);
+  w.pods(bias_);
+}
+
+void LinearModel::load(BinaryReader& r) {
+  classes_ = r.pod<int>();
+  dimension_ = r.pod<size_t>();
+  loss_ = r.pod<LinearLoss>();
+  weights_ = r.pods<float>();
+  bias_ = r.pods<double>();
 }
 
 std::vector<double> LinearModel::scores(const SparseVector& x) const {

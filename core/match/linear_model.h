@@ -37,6 +37,9 @@ class LinearModel {
   std::vector<double> scores(const SparseVector& x) const;
   int classes() const { return classes_; }
 
+  void save(BinaryWriter& w) const;
+  void load(BinaryReader& r);
+
  private:
   int classes_ = 0;
   size_t dimension_ = 0;

@@ -18,7 +18,7 @@ Result<std::shared_ptr<const DemandMatcher>> shared_matcher(const std::string& t
   auto set = train_spec.empty() ? InstructionSet::builtin_seen(table)
                                 : InstructionSet::load(train_spec, table);
   if (!set) return set.error();
-  auto matcher = DemandMatcher::train(*set, table);
+  auto matcher = DemandMatcher::train_cached(*set, table);
   if (!matcher) return matcher.error().within("training the matcher on " + set->source());
   auto shared = std::make_shared<const DemandMatcher>(std::move(matcher).value());
   cache[train_spec] = shared;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <set>
 
+#include "core/match/category_attributes.h"
 #include "core/match/match_eval.h"
 #include "core/match/text.h"
 #include "tests/test_paths.h"
@@ -167,10 +168,12 @@ TEST(DemandMatcher, AttributesComeFromTheLeadingCategoriesAffordances) {
        {"Cup", "Mug", "Bottle", "WineBottle", "Kettle", "CoffeeMachine", "Fridge"})
     for (const std::string& aff : table().find(name)->affordances) drink_affordances.insert(aff);
   EXPECT_TRUE(drink_affordances.count(a.attributes.front())) << a.attributes.front();
+  auto attributes = category_attributes(table());
+  ASSERT_TRUE(attributes.ok()) << attributes.error().message();
   for (const std::string& att : a.attributes) {
-    bool from_table = false;
-    for (const Category& c : table().all()) from_table |= contains(c.affordances, att);
-    EXPECT_TRUE(from_table) << att;
+    bool known = false;
+    for (const std::vector<std::string>& of : *attributes) known |= contains(of, att);
+    EXPECT_TRUE(known) << att;
   }
 }
 
@@ -198,36 +201,33 @@ InstructionSet flower_set() {
                         "flower set");
 }
 
-// "couch" is taken out of the default training data; WordNet knows it as "sofa".
+// No training file or attribute says "icebox"; WordNet knows it as a refrigerator.
 TEST(DemandMatcher, WordNetMakesAnUnseenSynonymCount) {
   auto seen = InstructionSet::builtin_seen(table());
   ASSERT_TRUE(seen.ok());
-  std::vector<Instruction> kept;
   for (const Instruction& ins : seen->items())
-    if (ins.text.find("couch") == std::string::npos) kept.push_back(ins);
-  ASSERT_LT(kept.size(), seen->size());
-  for (const Category& c : table().all())
-    for (const std::string& a : c.affordances) ASSERT_EQ(a.find("couch"), std::string::npos);
-  const InstructionSet train(kept, "demands.json:seen without \"couch\"");
+    ASSERT_EQ(ins.text.find("icebox"), std::string::npos);
+  auto attributes = category_attributes(table());
+  ASSERT_TRUE(attributes.ok()) << attributes.error().message();
+  for (const std::vector<std::string>& of : *attributes)
+    for (const std::string& a : of) ASSERT_EQ(a.find("icebox"), std::string::npos);
 
-  auto with = DemandMatcher::train(train, table());
-  ASSERT_TRUE(with.ok()) << with.error().message();
   MatcherOptions no_wordnet;
   no_wordnet.use_wordnet = false;
-  auto without = DemandMatcher::train(train, table(), no_wordnet);
+  auto without = DemandMatcher::train(*seen, table(), no_wordnet);
   ASSERT_TRUE(without.ok()) << without.error().message();
 
-  const std::string demand = "Where is the couch?";
+  const std::string demand = "Where is the icebox?";
   auto score_of = [](const DemandAnalysis& d, const std::string& name) {
     for (const CategoryScore& s : d.ranked)
       if (s.category == name) return s.score;
     return -1.0;
   };
-  const DemandAnalysis a = with->analyze(demand);
+  const DemandAnalysis a = default_matcher().analyze(demand);
   const DemandAnalysis b = without->analyze(demand);
-  EXPECT_EQ(a.ranked.front().category, "Sofa");
-  EXPECT_NE(b.ranked.front().category, "Sofa");
-  EXPECT_GT(score_of(a, "Sofa"), score_of(b, "Sofa"));
+  EXPECT_EQ(a.ranked.front().category, "Fridge");
+  EXPECT_NE(b.ranked.front().category, "Fridge");
+  EXPECT_GT(score_of(a, "Fridge"), score_of(b, "Fridge"));
 }
 
 TEST(DemandMatcher, TrainingErrorsNameTheProblem) {
@@ -255,6 +255,58 @@ TEST(DemandMatcher, TrainingIsDeterministic) {
   const DemandAnalysis x = a->analyze("Where do the mugs go?"),
                        y = b->analyze("Where do the mugs go?");
   for (size_t k = 0; k < x.ranked.size(); ++k) EXPECT_EQ(x.ranked[k].score, y.ranked[k].score);
+}
+
+// The attribute route: no training instruction holds a word of the demand, which only an
+// attribute of one category shares (assets/attributes.json: FloorLamp "has a lampshade"). The
+// matcher still finds the category and says which attribute carried it.
+TEST(DemandMatcher, ADemandWhoseWordsNoInstructionUsedReachesItsCategoryThroughAnAttribute) {
+  auto seen = InstructionSet::builtin_seen(table());
+  ASSERT_TRUE(seen.ok());
+  const std::string demand = "Something with a lampshade";
+  std::vector<Instruction> kept;
+  for (const Instruction& ins : seen->items()) {
+    bool shares = false;
+    for (const std::string& w : tokenize(ins.text)) shares |= w.rfind("lampshade", 0) == 0;
+    if (!shares) kept.push_back(ins);
+  }
+  const InstructionSet train(kept, "demands.json:seen without lampshade");
+  auto m = DemandMatcher::train(train, table());
+  ASSERT_TRUE(m.ok()) << m.error().message();
+  const DemandAnalysis a = m->analyze(demand);
+  ASSERT_FALSE(a.ranked.empty());
+  EXPECT_EQ(a.ranked.front().category, "FloorLamp");
+  EXPECT_EQ(a.ranked.front().attribute, "has a lampshade");
+  const MatchResult r = m->match(demand, {"Sofa", "FloorLamp"});
+  ASSERT_FALSE(r.matched.empty()) << r.explanation;
+  EXPECT_EQ(r.matched.front().category, "FloorLamp");
+  EXPECT_NE(r.explanation.find("FloorLamp (0."), std::string::npos) << r.explanation;
+  EXPECT_NE(r.explanation.find(": has a lampshade)"), std::string::npos) << r.explanation;
+
+  // without the attribute file the same demand has far less to go on
+  MatcherOptions table_only;
+  table_only.extra_attributes = false;
+  auto plain = DemandMatcher::train(train, table(), table_only);
+  ASSERT_TRUE(plain.ok()) << plain.error().message();
+  double with = 0, without = 0;
+  for (const CategoryScore& c : a.ranked) with = c.category == "FloorLamp" ? c.score : with;
+  for (const CategoryScore& c : plain->analyze(demand).ranked)
+    without = c.category == "FloorLamp" ? c.score : without;
+  EXPECT_GT(with, without);
+}
+
+// A category the demand rules out by name is never matched, and the explanation says so.
+TEST(DemandMatcher, ACategoryRuledOutByNameIsNotMatched) {
+  const std::string demand = "I want to sleep, but not in the bed.";
+  const MatchResult plain = default_matcher().match("I want to sleep.", {"Bed", "Sofa"});
+  ASSERT_FALSE(plain.matched.empty()) << plain.explanation;
+  EXPECT_EQ(plain.matched.front().category, "Bed") << plain.explanation;
+  const MatchResult r = default_matcher().match(demand, {"Bed", "Sofa"});
+  EXPECT_EQ(r.analysis.excluded, std::vector<std::string>{"Bed"});
+  ASSERT_FALSE(r.matched.empty()) << r.explanation;
+  EXPECT_EQ(r.matched.front().category, "Sofa") << r.explanation;
+  for (const MatchedObject& o : r.matched) EXPECT_NE(o.category, "Bed");
+  EXPECT_NE(r.explanation.find("It rules out Bed."), std::string::npos) << r.explanation;
 }
 
 // The headline figure: trained on DDN train, measured on DDN validation (never tuned on).

@@ -165,7 +165,7 @@ class ClientTest(unittest.TestCase):
         self.assertIn("Fly", bad.exception.message)
         self.client.delete_run(run["id"])
         with self.assertRaises(cogddn.ApiError) as refused:
-            self.client.create_run("I want to fly to the moon", house={"seed": 1})
+            self.client.create_run("I want to ride a horse", house={"seed": 1})
         self.assertEqual(refused.exception.status, 422)
         with self.assertRaises(ValueError):
             self.client.image("x", 0, "thermal")

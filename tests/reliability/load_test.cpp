@@ -4,6 +4,7 @@
 // and a second wave of the same load does not grow memory the way a leak would.
 #include <gtest/gtest.h>
 
+#include "core/runtime/agent_factory.h"
 #include "tests/reliability/load_driver.h"
 
 namespace cogddn::test {
@@ -16,6 +17,9 @@ std::string problems_of(const LoadReport& r) {
 }
 
 TEST(Load, ServerKeepsAnsweringAndReportsEveryFailedModelCall) {
+  // The matcher is trained (or read from its cache) once per process, which takes seconds:
+  // done before the timed waves, which measure the server, not its start-up.
+  ASSERT_TRUE(core::shared_matcher("").ok());
   LoadSpec spec;
   spec.runs = 6;
   spec.seconds = 8;

@@ -355,15 +355,15 @@ TEST_F(RunsApi, AnInlineProcthorHouseRuns) {
 
 TEST_F(RunsApi, ADemandNothingSatisfiesIsRefusedUnlessGoalsAreGiven) {
   auto c = server_->client();
-  const core::Json e = expect_error(
-      post_json(*c, "/v1/runs",
-                {{"house", {{"ref", "gen:3"}}}, {"demand", "I want to fly to the moon"}}),
-      422);
+  const core::Json e =
+      expect_error(post_json(*c, "/v1/runs",
+                             {{"house", {{"ref", "gen:3"}}}, {"demand", "I want to ride a horse"}}),
+                   422);
   EXPECT_NE(e["message"].get<std::string>().find("nothing in the category table"),
             std::string::npos)
       << e;
   EXPECT_FALSE(create(*c, {{"house", {{"ref", "gen:3"}}},
-                           {"demand", "I want to fly to the moon"},
+                           {"demand", "I want to ride a horse"},
                            {"goals", {"Television"}}})
                    .empty());
 }

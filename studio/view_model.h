@@ -43,6 +43,7 @@ struct EgoPanelState {
   FrameView view = FrameView::Rgb;
   bool boxes = true;   // detection boxes with categories and distances
   bool labels = true;  // the category text on the boxes
+  bool truth = false;  // detections against the frame's exact ones: TP, FP, miss
 };
 
 struct ThoughtPanelState {

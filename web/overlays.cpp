@@ -16,6 +16,9 @@ const cv::Scalar kPlain(90, 200, 255);
 const cv::Scalar kMatched(255, 176, 0);
 const cv::Scalar kSelected(40, 220, 90);
 const cv::Scalar kInk(15, 15, 20);
+const cv::Scalar kTruePositive(60, 210, 90);
+const cv::Scalar kFalsePositive(235, 60, 60);
+const cv::Scalar kMiss(255, 150, 30);
 
 void draw_label(cv::Mat& m, const std::string& text, cv::Point corner, const cv::Scalar& colour) {
   const int font = cv::FONT_HERSHEY_SIMPLEX;
@@ -28,16 +31,28 @@ void draw_label(cv::Mat& m, const std::string& text, cv::Point corner, const cv:
   cv::putText(m, text, {x + 2, y - 3}, font, size, kInk, 1, cv::LINE_AA);
 }
 
+cv::Mat scaled_rgb(const core::Frame& frame, int scale) {
+  const core::Image rgb = sim::rgb_image(frame);
+  if (rgb.empty()) return {};
+  cv::Mat src(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.pixels.data()));
+  cv::Mat m;
+  cv::resize(src, m, {rgb.width * scale, rgb.height * scale}, 0, 0, cv::INTER_LINEAR);
+  return m;
+}
+
+core::Image image_of(const cv::Mat& m) {
+  core::Image out(m.cols, m.rows, 3);
+  for (int y = 0; y < m.rows; ++y) std::copy_n(m.ptr<uint8_t>(y), size_t(m.cols) * 3, out.at(0, y));
+  return out;
+}
+
 }  // namespace
 
 core::Image detections_overlay(const core::Frame& frame, const core::StepRecord& record,
                                int scale) {
-  const core::Image rgb = sim::rgb_image(frame);
-  if (rgb.empty()) return rgb;
   scale = std::max(1, scale);
-  cv::Mat src(rgb.height, rgb.width, CV_8UC3, const_cast<uint8_t*>(rgb.pixels.data()));
-  cv::Mat m;
-  cv::resize(src, m, {rgb.width * scale, rgb.height * scale}, 0, 0, cv::INTER_LINEAR);
+  cv::Mat m = scaled_rgb(frame, scale);
+  if (m.empty()) return {};
 
   std::vector<bool> matched(record.detections.size(), false);
   for (const core::Match& x : record.matched)
@@ -62,9 +77,31 @@ core::Image detections_overlay(const core::Frame& frame, const core::StepRecord&
     draw_label(m, "Done", {s.x0 * scale, s.y1 * scale + 16}, kSelected);
   }
 
-  core::Image out(m.cols, m.rows, 3);
-  for (int y = 0; y < m.rows; ++y) std::copy_n(m.ptr<uint8_t>(y), size_t(m.cols) * 3, out.at(0, y));
-  return out;
+  return image_of(m);
+}
+
+core::Image truth_overlay(const core::Frame& frame, const std::vector<core::TruthItem>& items,
+                          int scale) {
+  scale = std::max(1, scale);
+  cv::Mat m = scaled_rgb(frame, scale);
+  if (m.empty()) return {};
+  for (const core::TruthItem& t : items) {
+    using Kind = core::TruthItem::Kind;
+    const cv::Scalar& colour = t.kind == Kind::TruePositive    ? kTruePositive
+                               : t.kind == Kind::FalsePositive ? kFalsePositive
+                                                               : kMiss;
+    const cv::Point a(t.box.x0 * scale, t.box.y0 * scale),
+        b(t.box.x1 * scale - 1, t.box.y1 * scale - 1);
+    cv::rectangle(m, a, b, colour, t.kind == Kind::Miss ? 1 : 2, cv::LINE_AA);
+    char text[96];
+    if (t.kind == Kind::TruePositive)
+      std::snprintf(text, sizeof text, "TP %s IoU %.2f", t.category.c_str(), t.iou);
+    else
+      std::snprintf(text, sizeof text, "%s %s", t.kind == Kind::Miss ? "miss" : "FP",
+                    t.category.c_str());
+    draw_label(m, text, a, colour);
+  }
+  return image_of(m);
 }
 
 }  // namespace cogddn::web

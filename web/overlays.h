@@ -8,6 +8,7 @@
 #include "core/common/image.h"
 #include "core/env/frame.h"
 #include "core/loop/step_record.h"
+#include "core/perception/detection_metrics.h"
 #include "sim/house/house.h"
 
 namespace cogddn::web {
@@ -16,5 +17,10 @@ namespace cogddn::web {
 // distance; matched objects (O_m) thick and amber, the box chosen with Done in green.
 core::Image detections_overlay(const core::Frame& frame, const core::StepRecord& record,
                                int scale = 2);
+
+// The RGB frame at `scale` times its size with the step's detections against the truth:
+// true positives green with their IoU, false positives red, misses orange.
+core::Image truth_overlay(const core::Frame& frame, const std::vector<core::TruthItem>& items,
+                          int scale = 2);
 
 }  // namespace cogddn::web

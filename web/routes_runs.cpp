@@ -306,7 +306,44 @@ Answer get_step(ServerContext& ctx, const Call& call) {
   return Reply::json(core::step_record_to_json(*rec));
 }
 
-enum class Picture { Rgb, Depth, Ids, Detections, Topdown };
+enum class Picture { Rgb, Depth, Ids, Detections, Truth, Topdown };
+
+// The step's detections against the exact detections of its frame (what the renderer's ids
+// show): the comparison the studios draw on demand.
+ApiResult<std::vector<core::TruthItem>> truth_of(const core::Session& s, int n,
+                                                 const std::string& run) {
+  const auto frame = s.frame(n);
+  auto rec = s.record(n);
+  if (!frame || !rec)
+    return not_found("run " + run + ": step " + std::to_string(n) + " has no frame");
+  return core::step_truth_items(*frame, rec->labels, rec->pose, rec->detections);
+}
+
+Answer get_truth(ServerContext& ctx, const Call& call) {
+  auto run = find_run(ctx, call.param(0));
+  if (!run) return run.error();
+  auto n = step_index(**run, call.param(1));
+  if (!n) return n.error();
+  auto items = truth_of((*run)->session(), *n, call.param(0));
+  if (!items) return items.error();
+  core::Json list = core::Json::array();
+  int counts[3] = {0, 0, 0};
+  for (const core::TruthItem& t : *items) {
+    ++counts[int(t.kind)];
+    core::Json j = {{"kind", core::truth_kind_name(t.kind)},
+                    {"category", t.category},
+                    {"box", {t.box.x0, t.box.y0, t.box.x1, t.box.y1}}};
+    if (t.detection >= 0) j["detection"] = t.detection;
+    if (t.kind == core::TruthItem::Kind::TruePositive) j["iou"] = t.iou;
+    if (t.kind != core::TruthItem::Kind::FalsePositive) j["pixels"] = t.pixels;
+    list.push_back(std::move(j));
+  }
+  return Reply::json({{"min_pixels", 50},
+                      {"true_positives", counts[int(core::TruthItem::Kind::TruePositive)]},
+                      {"false_positives", counts[int(core::TruthItem::Kind::FalsePositive)]},
+                      {"misses", counts[int(core::TruthItem::Kind::Miss)]},
+                      {"items", std::move(list)}});
+}
 
 Answer get_picture(ServerContext& ctx, const Call& call, Picture picture) {
   auto run = find_run(ctx, call.param(0));
@@ -332,6 +369,11 @@ Answer get_picture(ServerContext& ctx, const Call& call, Picture picture) {
       return Reply::png(core::encode_png(sim::ids_image(*frame)));
     default:
       break;
+  }
+  if (picture == Picture::Truth) {
+    auto items = truth_of(s, *n, call.param(0));
+    if (!items) return items.error();
+    return Reply::png(core::encode_png(truth_overlay(*frame, *items)));
   }
   auto rec = s.record(*n);
   if (!rec) return not_found("run " + call.param(0) + ": no step " + call.param(1));
@@ -380,16 +422,17 @@ void add_run_routes(Router& r, ServerContext& ctx) {
   r.add("POST", "/v1/runs/{id}/reset", [c](const Call& call) { return reset_run(*c, call); });
   r.add("GET", "/v1/runs/{id}/steps", [c](const Call& call) { return get_steps(*c, call); });
   r.add("GET", "/v1/runs/{id}/steps/{n}", [c](const Call& call) { return get_step(*c, call); });
-  const std::pair<const char*, Picture> pictures[] = {{"rgb.png", Picture::Rgb},
-                                                      {"depth.png", Picture::Depth},
-                                                      {"ids.png", Picture::Ids},
-                                                      {"detections.png", Picture::Detections},
-                                                      {"topdown.png", Picture::Topdown}};
+  const std::pair<const char*, Picture> pictures[] = {
+      {"rgb.png", Picture::Rgb},     {"depth.png", Picture::Depth},
+      {"ids.png", Picture::Ids},     {"detections.png", Picture::Detections},
+      {"truth.png", Picture::Truth}, {"topdown.png", Picture::Topdown}};
   for (const auto& [file, picture] : pictures) {
     const Picture p = picture;
     r.add("GET", std::string("/v1/runs/{id}/steps/{n}/") + file,
           [c, p](const Call& call) { return get_picture(*c, call, p); });
   }
+  r.add("GET", "/v1/runs/{id}/steps/{n}/truth.json",
+        [c](const Call& call) { return get_truth(*c, call); });
   r.add("GET", "/v1/runs/{id}/steps/{n}/rgb.raw",
         [c](const Call& call) { return get_raw_frame(*c, call, false); });
   r.add("GET", "/v1/runs/{id}/steps/{n}/depth.raw",

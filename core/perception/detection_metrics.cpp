@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <string>
+
+#include "core/perception/perception.h"
 
 namespace cogddn::core {
 
@@ -66,25 +69,26 @@ struct DetectionTally::Counts {
 
 namespace {
 
-// Matches one frame's predictions to its labels (per category, highest score first, best IoU).
-void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> predicted,
-                 int min_pixels, long sequence, DetectionTally::Counts& t) {
-  std::stable_sort(predicted.begin(), predicted.end(), [](const Detection& a, const Detection& b) {
-    return a.score != b.score ? a.score > b.score : a.pixels > b.pixels;
+// Highest score first, then the most pixels (oracle and noisy have no scores).
+std::vector<size_t> score_order(const std::vector<Detection>& predicted) {
+  std::vector<size_t> order(predicted.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const Detection &x = predicted[a], &y = predicted[b];
+    return x.score != y.score ? x.score > y.score : x.pixels > y.pixels;
   });
+  return order;
+}
+
+// Tallies one frame's predictions against its labels (match_frame).
+void tally_frame(const std::vector<Detection>& truth, const std::vector<Detection>& predicted,
+                 int min_pixels, long sequence, DetectionTally::Counts& t) {
+  const FrameMatch fm = match_frame(truth, predicted);
   std::vector<bool> taken(truth.size(), false);
-  for (const Detection& p : predicted) {
-    int best = -1;
-    double best_iou = 0.5;
-    for (size_t g = 0; g < truth.size(); ++g) {
-      if (taken[g] || truth[g].category != p.category) continue;
-      const double overlap = iou(p.box, truth[g].box);
-      if (overlap >= best_iou) best_iou = overlap, best = int(g);
-    }
-    if (best >= 0 && truth[size_t(best)].pixels < min_pixels) {
-      taken[size_t(best)] = true;  // an ignored object: neither found nor false
-      continue;
-    }
+  for (size_t i : score_order(predicted)) {
+    const Detection& p = predicted[i];
+    const int best = fm.label_of[i];
+    if (best >= 0 && truth[size_t(best)].pixels < min_pixels) continue;  // an ignored object
     const bool hit = best >= 0;
     t.predictions[p.category].push_back({p.score, double(p.pixels), hit});
     if (!hit) {
@@ -92,7 +96,7 @@ void tally_frame(const std::vector<Detection>& truth, std::vector<Detection> pre
       continue;
     }
     taken[size_t(best)] = true;
-    t.true_positive_iou.push_back(best_iou);
+    t.true_positive_iou.push_back(fm.iou_of[i]);
     const Detection& g = truth[size_t(best)];
     if (int b = bin_of(kDistanceBins, g.distance_m); b >= 0) {
       const double err = (p.box3d.center - g.box3d.center).norm();
@@ -207,6 +211,78 @@ Json counts_json(const DetectionTally::Counts& t, long frames) {
 }
 
 }  // namespace
+
+FrameMatch match_frame(const std::vector<Detection>& truth,
+                       const std::vector<Detection>& predicted) {
+  FrameMatch m;
+  m.label_of.assign(predicted.size(), -1);
+  m.iou_of.assign(predicted.size(), 0.0);
+  m.found.assign(truth.size(), false);
+  for (size_t i : score_order(predicted)) {
+    const Detection& p = predicted[i];
+    int best = -1;
+    double best_iou = 0.5;
+    for (size_t g = 0; g < truth.size(); ++g) {
+      if (m.found[g] || truth[g].category != p.category) continue;
+      const double overlap = iou(p.box, truth[g].box);
+      if (overlap >= best_iou) best_iou = overlap, best = int(g);
+    }
+    if (best < 0) continue;
+    m.found[size_t(best)] = true;
+    m.label_of[i] = best;
+    m.iou_of[i] = best_iou;
+  }
+  return m;
+}
+
+std::vector<TruthItem> truth_items(const std::vector<Detection>& truth,
+                                   const std::vector<Detection>& predicted, int min_pixels) {
+  const FrameMatch m = match_frame(truth, predicted);
+  std::vector<TruthItem> out;
+  for (size_t i = 0; i < predicted.size(); ++i) {
+    const int g = m.label_of[i];
+    if (g >= 0 && truth[size_t(g)].pixels < min_pixels) continue;
+    TruthItem item;
+    item.kind = g >= 0 ? TruthItem::Kind::TruePositive : TruthItem::Kind::FalsePositive;
+    item.category = predicted[i].category;
+    item.box = predicted[i].box;
+    item.iou = m.iou_of[i];
+    item.detection = int(i);
+    if (g >= 0) item.pixels = truth[size_t(g)].pixels;
+    out.push_back(std::move(item));
+  }
+  for (size_t g = 0; g < truth.size(); ++g) {
+    if (m.found[g] || truth[g].pixels < min_pixels) continue;
+    TruthItem item;
+    item.category = truth[g].category;
+    item.box = truth[g].box;
+    item.pixels = truth[g].pixels;
+    out.push_back(std::move(item));
+  }
+  return out;
+}
+
+std::vector<TruthItem> step_truth_items(const Frame& frame,
+                                        const std::vector<InstanceLabel>& labels, const Pose& pose,
+                                        const std::vector<Detection>& predicted, int min_pixels) {
+  Observation obs;
+  obs.pose = pose;
+  obs.frame = std::shared_ptr<const Frame>(&frame, [](const Frame*) {});  // borrowed
+  obs.labels = labels;
+  return truth_items(oracle_detections(obs), predicted, min_pixels);
+}
+
+const char* truth_kind_name(TruthItem::Kind k) {
+  switch (k) {
+    case TruthItem::Kind::TruePositive:
+      return "true_positive";
+    case TruthItem::Kind::FalsePositive:
+      return "false_positive";
+    case TruthItem::Kind::Miss:
+      return "miss";
+  }
+  return "miss";
+}
 
 DetectionTally::DetectionTally(int min_pixels) : counts_(std::make_unique<Counts>()) {
   counts_->min_pixels = min_pixels;

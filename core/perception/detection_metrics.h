@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/common/json_view.h"
+#include "core/env/frame.h"
 #include "core/perception/detection.h"
 
 namespace cogddn::core {
@@ -17,6 +18,37 @@ namespace cogddn::core {
 // A scored detector reports down to this score when measured: AP sees the whole
 // precision-recall curve.
 inline constexpr double kApScoreFloor = 0.05;
+
+// One frame's predictions matched to its labels as the tally counts them: highest score
+// first, each to the unmatched label of its category with the best 2D IoU of 0.5 or more.
+struct FrameMatch {
+  std::vector<int> label_of;   // per prediction: its label, -1 none (a false positive)
+  std::vector<double> iou_of;  // per prediction: the IoU with that label (0 for none)
+  std::vector<bool> found;     // per label: some prediction matched it
+};
+FrameMatch match_frame(const std::vector<Detection>& truth,
+                       const std::vector<Detection>& predicted);
+
+// What the studios draw when asked to compare a step's detections with the truth: every
+// prediction a true positive (with its IoU) or a false positive, every labelled object of
+// `min_pixels` or more that no prediction found a miss. Matches to smaller objects are
+// neither (as in AP).
+struct TruthItem {
+  enum class Kind { TruePositive, FalsePositive, Miss } kind = Kind::Miss;
+  std::string category;
+  PixelBox box;
+  double iou = 0;      // true positives
+  int detection = -1;  // the prediction's index (true and false positives)
+  long pixels = 0;     // the labelled object's visible pixels (true positives and misses)
+};
+std::vector<TruthItem> truth_items(const std::vector<Detection>& truth,
+                                   const std::vector<Detection>& predicted, int min_pixels = 50);
+// The same for a step: the truth is the exact detections of its frame and labels.
+std::vector<TruthItem> step_truth_items(const Frame& frame,
+                                        const std::vector<InstanceLabel>& labels, const Pose& pose,
+                                        const std::vector<Detection>& predicted,
+                                        int min_pixels = 50);
+const char* truth_kind_name(TruthItem::Kind k);  // "true_positive", "false_positive", "miss"
 
 class DetectionTally {
  public:

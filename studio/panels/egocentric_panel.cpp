@@ -1,10 +1,12 @@
 // The egocentric view: the selected step's frame (RGB, depth or instance ids) with the
 // detections' boxes, categories and distances, the matched objects highlighted, the box
-// chosen with Done, and the object picked for a manual Done.
+// chosen with Done, and the object picked for a manual Done; on demand the detections
+// against the frame's exact ones (true positives with their IoU, false positives, misses).
 #include <imgui.h>
 
 #include <cstdio>
 
+#include "core/perception/detection_metrics.h"
 #include "sim/render/frame_images.h"
 #include "studio/instance_pick.h"
 #include "studio/panels/panels.h"
@@ -49,11 +51,44 @@ void draw_label(ImDrawList* draw, ImVec2 at, float image_top, ImU32 colour, cons
   draw->AddText({top.x + 2, top.y + 1}, colour, text);
 }
 
+// The comparison with the truth for the shown frame, computed once per frame.
+const std::vector<core::TruthItem>& truth_of(const core::StepRecord& r) {
+  static std::shared_ptr<const core::Frame> shown;  // held, so its address is not reused
+  static std::vector<core::TruthItem> items;
+  if (shown != r.frame) {
+    items = core::step_truth_items(*r.frame, r.labels, r.pose, r.detections);
+    shown = r.frame;
+  }
+  return items;
+}
+
+void draw_truth(const std::vector<core::TruthItem>& items, bool labels, ImDrawList* draw,
+                ImVec2 origin, float scale) {
+  for (const core::TruthItem& t : items) {
+    using Kind = core::TruthItem::Kind;
+    const ImU32 colour = t.kind == Kind::TruePositive    ? kColourTruePositive
+                         : t.kind == Kind::FalsePositive ? kColourFalsePositive
+                                                         : kColourMiss;
+    draw_box(draw, origin, scale, t.box, colour, t.kind == Kind::Miss ? 1.5f : 2.5f);
+    if (!labels) continue;
+    char text[96];
+    if (t.kind == Kind::TruePositive)
+      std::snprintf(text, sizeof text, "TP %s IoU %.2f", t.category.c_str(), t.iou);
+    else
+      std::snprintf(text, sizeof text, "%s %s", t.kind == Kind::Miss ? "miss" : "FP",
+                    t.category.c_str());
+    draw_label(draw, {origin.x + t.box.x0 * scale, origin.y + t.box.y0 * scale}, origin.y, colour,
+               text);
+  }
+}
+
 void draw_overlays(ViewModel& vm, const core::StepRecord& r, ImVec2 origin, ImVec2 size,
                    float scale) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(origin, {origin.x + size.x, origin.y + size.y}, true);
-  if (vm.ego.boxes) {
+  if (vm.ego.truth) {
+    draw_truth(truth_of(r), vm.ego.labels, draw, origin, scale);
+  } else if (vm.ego.boxes) {
     for (size_t i = 0; i < r.detections.size(); ++i) {
       const core::Detection& d = r.detections[i];
       const bool matched = is_matched(r, i);
@@ -88,6 +123,12 @@ void draw_egocentric_panel(ViewModel& vm, TextureCache& textures) {
   ImGui::Checkbox("Boxes", &vm.ego.boxes);
   ImGui::SameLine();
   ImGui::Checkbox("Labels", &vm.ego.labels);
+  ImGui::SameLine();
+  ImGui::Checkbox("Truth", &vm.ego.truth);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "The detections against the frame's exact ones: true positives green with "
+        "their IoU, false positives red, misses orange");
 
   const core::StepRecord* r = vm.selected_record();
   if (!r || !r->frame) {

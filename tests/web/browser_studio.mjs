@@ -230,6 +230,9 @@ async function main() {
     await page.click('#overlay-toggle button[data-overlay="detections"]');
     await frameHash(page, '/steps/2/detections.png');
     check(true, 'the detections overlay loads');
+    await page.click('#overlay-toggle button[data-overlay="truth"]');
+    await frameHash(page, '/steps/2/truth.png');
+    check(true, 'the truth overlay (true positives, false positives, misses) loads');
     await page.waitForFunction(() => {
       const img = document.querySelector('#map-img');
       return img.dataset.src && img.dataset.src.endsWith('/steps/2/topdown.png') && img.complete && img.naturalWidth > 0;

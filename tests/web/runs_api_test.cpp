@@ -171,6 +171,53 @@ TEST_F(RunsApi, TheDetectionsOverlayDrawsOnTheFrame) {
   EXPECT_TRUE(on_edge[0] != src[0] || on_edge[1] != src[1] || on_edge[2] != src[2]);
 }
 
+// The truth overlay: the step's detections against the frame's exact ones. The server's
+// default perception is noisy, so every detection is a true or a false positive, and what
+// noisy dropped shows as a miss.
+TEST_F(RunsApi, TheTruthComparesEveryDetectionWithTheFramesExactOnes) {
+  auto c = server_->client();
+  const std::string id = create(*c, thirsty(40, 2));
+  int step = -1;
+  for (int i = 0; i < 25 && step < 0; ++i) {
+    auto r = test::body_json(post_json(*c, "/v1/runs/" + id + "/step", {{"auto", true}}));
+    if (r["result"] != "ok") break;
+    if (!r["records"][0]["detections"].empty()) step = r["records"][0]["step"];
+  }
+  ASSERT_GE(step, 0) << "nothing was detected in 25 steps";
+  const std::string base = "/v1/runs/" + id + "/steps/" + std::to_string(step);
+  const core::Json rec = test::body_json(c->Get(base.c_str()));
+  const core::Json truth = test::body_json(c->Get((base + "/truth.json").c_str()));
+  ASSERT_TRUE(truth.contains("items")) << truth.dump();
+  int tp = 0, fp = 0, miss = 0;
+  std::set<int> detections;
+  for (const core::Json& item : truth["items"]) {
+    const std::string kind = item["kind"];
+    if (kind == "true_positive") {
+      ++tp;
+      EXPECT_GE(item["iou"].get<double>(), 0.5) << item.dump();
+      EXPECT_LE(item["iou"].get<double>(), 1.0) << item.dump();
+    }
+    fp += kind == "false_positive";
+    miss += kind == "miss";
+    if (kind != "miss") {
+      detections.insert(item["detection"].get<int>());
+      EXPECT_EQ(item["category"], rec["detections"][item["detection"].get<int>()]["category"]);
+    } else {
+      EXPECT_GE(item["pixels"].get<int>(), truth["min_pixels"].get<int>()) << item.dump();
+    }
+  }
+  EXPECT_EQ(truth["true_positives"], tp);
+  EXPECT_EQ(truth["false_positives"], fp);
+  EXPECT_EQ(truth["misses"], miss);
+  EXPECT_GT(tp, 0) << truth.dump();
+  // every detection is judged once, unless it matched an object too small to count
+  EXPECT_LE(detections.size(), rec["detections"].size());
+  EXPECT_EQ(size_t(tp + fp), detections.size());
+  const core::Image rgb = png_of(*c, base + "/rgb.png"), img = png_of(*c, base + "/truth.png");
+  EXPECT_EQ(img.width, 2 * rgb.width);
+  expect_error(c->Get(("/v1/runs/" + id + "/steps/999/truth.json").c_str()), 404, "not_found");
+}
+
 TEST_F(RunsApi, AnUnknownActionIs422AndListsTheValidOnes) {
   auto c = server_->client();
   const std::string id = create(*c, thirsty());

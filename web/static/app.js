@@ -791,7 +791,7 @@ function onKey(ev) {
   if (ev.key === 'Escape') { $('#help').hidden = true; return; }
   if (currentTab !== 'runs' || !run.id) return;
   const manual = { w: 'MoveAhead', a: 'RotateLeft', d: 'RotateRight', r: 'LookUp', f: 'LookDown', x: 'Done' };
-  const overlays = { 1: 'rgb', 2: 'depth', 3: 'ids', 4: 'detections' };
+  const overlays = { 1: 'rgb', 2: 'depth', 3: 'ids', 4: 'detections', 5: 'truth' };
   const k = ev.key;
   let handled = true;
   if (k === ' ' || k === 'n') stepAgent();

@@ -76,6 +76,10 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(len(depth.data), depth.width * depth.height * 4)
         # The raw frame is the PNG's pixels (same size; a real image, not one colour).
         self.assertTrue(self.client.image(env.run_id, 0, "rgb").startswith(b"\x89PNG"))
+        self.assertTrue(self.client.image(env.run_id, 0, "truth").startswith(b"\x89PNG"))
+        truth = self.client.truth(env.run_id, 0)
+        self.assertEqual(truth["true_positives"] + truth["false_positives"] + truth["misses"],
+                         len(truth["items"]))
         self.assertGreater(len(set(rgb.data[i:i + 3] for i in range(0, len(rgb.data), 300))), 4)
         steps, reward, terminated, truncated = 0, 0.0, False, False
         for action in ["RotateLeft", "MoveAhead", 2, "LookDown", "LookUp"]:

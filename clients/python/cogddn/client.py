@@ -156,11 +156,17 @@ class Client:
         return self.get_step(run_id, n).get("thought", {})
 
     def image(self, run_id, n, kind="rgb"):
-        """getRgbPng, getDepthPng, getIdsPng, getDetectionsPng, getTopdownPng: PNG bytes."""
-        if kind not in ("rgb", "depth", "ids", "detections", "topdown"):
-            raise ValueError("kind: rgb, depth, ids, detections or topdown, not %r" % kind)
+        """getRgbPng, getDepthPng, getIdsPng, getDetectionsPng, getTruthPng, getTopdownPng:
+        PNG bytes."""
+        if kind not in ("rgb", "depth", "ids", "detections", "truth", "topdown"):
+            raise ValueError("kind: rgb, depth, ids, detections, truth or topdown, not %r" % kind)
         return self._request("GET", "/v1/runs/%s/steps/%d/%s.png" % (run_id, n, kind),
                              raw=True)[0]
+
+    def truth(self, run_id, n):
+        """getTruth: step n's detections against the frame's exact ones (true positives with
+        their IoU, false positives, misses)."""
+        return self._json("GET", "/v1/runs/%s/steps/%d/truth.json" % (run_id, n))
 
     def frame(self, run_id, n, kind="rgb"):
         """getRgbRaw, getDepthRaw: the pixels as a Frame (no image decoding)."""

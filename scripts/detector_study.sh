@@ -5,6 +5,7 @@
 # of results/perception_eval/. Writes results/perception_study/study.{json,md}.
 #
 #   scripts/detector_study.sh        # about 90 minutes on 2 cores; finished runs are kept
+#   UNTIL=$(date -d "+40 min" +%s) scripts/detector_study.sh   # start no run after then
 #
 # Needs a built cogddn and cogddn-perception-train, and the shipping recipe's dataset
 # (scripts/ship_detector.sh makes it in data/detector/dataset).
@@ -38,14 +39,18 @@ for run in "${RUNS[@]}"; do
   fi
   [ -f "$dir/eval/perception_eval.json" ] ||
     "$COGDDN" perception eval --modes learned --detector "$dir" "${UNSEEN[@]}" --out "$dir/eval"
+  [ -n "${UNTIL:-}" ] && [ "$(date +%s)" -ge "$UNTIL" ] && { echo "$0: out of time after $name" >&2; break; }
 done
 
 /usr/bin/env python3 - "$WORK" "$OUT" "${RUNS[@]}" <<'PY'
 import json, os, sys
 work, out, *runs = sys.argv[1:]
-rows = []
+rows, missing = [], []
 for run in runs:
     name, frames, epochs, width = run.split()
+    if not os.path.exists(os.path.join(work, name, "eval", "perception_eval.json")):
+        missing.append(name)  # stopped before it finished: run the script again
+        continue
     card = json.load(open(os.path.join(work, name, "model_card.json")))
     log = [json.loads(l) for l in open(os.path.join(work, name, "train_log.jsonl"))]
     figures = json.load(open(os.path.join(work, name, "eval", "perception_eval.json")))
@@ -61,7 +66,7 @@ for run in runs:
         "unseen_recall_by_pixels": learned["recall_by_pixels"],
         "unseen_false_positives_per_frame": learned["false_positives_per_frame"],
     })
-json.dump({"unseen": "gen:100000-100019, 400 frames, 192 px", "runs": rows},
+json.dump({"unseen": "gen:100000-100019, 400 frames, 192 px", "runs": rows, "not_finished": missing},
           open(os.path.join(out, "study.json"), "w"), indent=1)
 with open(os.path.join(out, "study.md"), "w") as md:
     md.write("| run | width | train frames | epochs | images | train min | final train heatmap loss "
@@ -73,5 +78,7 @@ with open(os.path.join(out, "study.md"), "w") as md:
                  f"{r['images_seen']} | {r['train_wall_s'] / 60:.0f} | {r['train_loss_heatmap_last']:.3f} | "
                  f"{r['val_mean_ap50_by_epoch'][-1]:.3f} | {r['unseen_mean_ap50']:.3f} | {recall} | "
                  f"{r['unseen_false_positives_per_frame']:.2f} |\n")
+    if missing:
+        md.write("\nNot finished yet (run the script again to continue): " + ", ".join(missing) + "\n")
 print(open(os.path.join(out, "study.md")).read())
 PY

@@ -93,13 +93,7 @@ core::Image truth_overlay(const core::Frame& frame, const std::vector<core::Trut
     const cv::Point a(t.box.x0 * scale, t.box.y0 * scale),
         b(t.box.x1 * scale - 1, t.box.y1 * scale - 1);
     cv::rectangle(m, a, b, colour, t.kind == Kind::Miss ? 1 : 2, cv::LINE_AA);
-    char text[96];
-    if (t.kind == Kind::TruePositive)
-      std::snprintf(text, sizeof text, "TP %s IoU %.2f", t.category.c_str(), t.iou);
-    else
-      std::snprintf(text, sizeof text, "%s %s", t.kind == Kind::Miss ? "miss" : "FP",
-                    t.category.c_str());
-    draw_label(m, text, a, colour);
+    draw_label(m, core::truth_label(t), a, colour);
   }
   return image_of(m);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -270,6 +271,16 @@ std::vector<TruthItem> step_truth_items(const Frame& frame,
   obs.frame = std::shared_ptr<const Frame>(&frame, [](const Frame*) {});  // borrowed
   obs.labels = labels;
   return truth_items(oracle_detections(obs), predicted, min_pixels);
+}
+
+std::string truth_label(const TruthItem& item) {
+  char text[96];
+  if (item.kind == TruthItem::Kind::TruePositive)
+    std::snprintf(text, sizeof text, "TP %s IoU %.2f", item.category.c_str(), item.iou);
+  else
+    std::snprintf(text, sizeof text, "%s %s", item.kind == TruthItem::Kind::Miss ? "miss" : "FP",
+                  item.category.c_str());
+  return text;
 }
 
 const char* truth_kind_name(TruthItem::Kind k) {

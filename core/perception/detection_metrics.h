@@ -49,6 +49,8 @@ std::vector<TruthItem> step_truth_items(const Frame& frame,
                                         const std::vector<Detection>& predicted,
                                         int min_pixels = 50);
 const char* truth_kind_name(TruthItem::Kind k);  // "true_positive", "false_positive", "miss"
+// What the overlays write on an item's box: "TP Mug IoU 0.78", "FP Cup", "miss Bowl".
+std::string truth_label(const TruthItem& item);
 
 class DetectionTally {
  public:

@@ -71,14 +71,8 @@ void draw_truth(const std::vector<core::TruthItem>& items, bool labels, ImDrawLi
                                                          : kColourMiss;
     draw_box(draw, origin, scale, t.box, colour, t.kind == Kind::Miss ? 1.5f : 2.5f);
     if (!labels) continue;
-    char text[96];
-    if (t.kind == Kind::TruePositive)
-      std::snprintf(text, sizeof text, "TP %s IoU %.2f", t.category.c_str(), t.iou);
-    else
-      std::snprintf(text, sizeof text, "%s %s", t.kind == Kind::Miss ? "miss" : "FP",
-                    t.category.c_str());
     draw_label(draw, {origin.x + t.box.x0 * scale, origin.y + t.box.y0 * scale}, origin.y, colour,
-               text);
+               core::truth_label(t).c_str());
   }
 }
 

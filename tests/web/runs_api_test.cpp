@@ -148,16 +148,21 @@ TEST_F(RunsApi, FramesComeAsPngsForEveryStep) {
   expect_error(c->Get((base + "1/normals.png").c_str()), 404, "not_found");
 }
 
+// Agent steps until something is detected (manual steps run no perception): that step, or -1
+// after 25 steps without a detection.
+int step_until_detected(httplib::Client& c, const std::string& id) {
+  for (int i = 0; i < 25; ++i) {
+    auto r = test::body_json(post_json(c, "/v1/runs/" + id + "/step", {{"auto", true}}));
+    if (r["result"] != "ok") break;
+    if (!r["records"][0]["detections"].empty()) return r["records"][0]["step"];
+  }
+  return -1;
+}
+
 TEST_F(RunsApi, TheDetectionsOverlayDrawsOnTheFrame) {
   auto c = server_->client();
-  // Agent steps until something is detected (manual steps run no perception).
   const std::string id = create(*c, thirsty(40, 2));
-  int step = -1;
-  for (int i = 0; i < 25 && step < 0; ++i) {
-    auto r = test::body_json(post_json(*c, "/v1/runs/" + id + "/step", {{"auto", true}}));
-    if (r["result"] != "ok") break;
-    if (!r["records"][0]["detections"].empty()) step = r["records"][0]["step"];
-  }
+  const int step = step_until_detected(*c, id);
   ASSERT_GE(step, 0) << "nothing was detected in 25 steps";
   const std::string base = "/v1/runs/" + id + "/steps/" + std::to_string(step);
   const core::Image rgb = png_of(*c, base + "/rgb.png"), det = png_of(*c, base + "/detections.png");
@@ -177,12 +182,7 @@ TEST_F(RunsApi, TheDetectionsOverlayDrawsOnTheFrame) {
 TEST_F(RunsApi, TheTruthComparesEveryDetectionWithTheFramesExactOnes) {
   auto c = server_->client();
   const std::string id = create(*c, thirsty(40, 2));
-  int step = -1;
-  for (int i = 0; i < 25 && step < 0; ++i) {
-    auto r = test::body_json(post_json(*c, "/v1/runs/" + id + "/step", {{"auto", true}}));
-    if (r["result"] != "ok") break;
-    if (!r["records"][0]["detections"].empty()) step = r["records"][0]["step"];
-  }
+  const int step = step_until_detected(*c, id);
   ASSERT_GE(step, 0) << "nothing was detected in 25 steps";
   const std::string base = "/v1/runs/" + id + "/steps/" + std::to_string(step);
   const core::Json rec = test::body_json(c->Get(base.c_str()));

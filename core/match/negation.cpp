@@ -83,6 +83,9 @@ Exclusion NegationParser::parse(std::string_view demand) const {
   bool dropped = false;
   for (const std::string& clause : clauses(demand)) {
     const std::vector<std::string> w = tokenize(clause);
+    std::vector<std::string> lemma(w);  // each token's base form, looked up once
+    if (wordnet_)
+      for (std::string& l : lemma) l = wordnet_->lemma(l);
     std::vector<bool> drop(w.size(), false);
     for (size_t i = 0; i < w.size(); ++i) {
       const size_t cue = cue_length(w, i);
@@ -93,8 +96,7 @@ Exclusion NegationParser::parse(std::string_view demand) const {
           if (j + name.words.size() > w.size()) continue;
           bool same = true;
           for (size_t k = 0; k < name.words.size() && same; ++k) {
-            const std::string& word = w[j + k];
-            same = word == name.words[k] || (wordnet_ && wordnet_->lemma(word) == name.words[k]);
+            same = w[j + k] == name.words[k] || lemma[j + k] == name.words[k];
           }
           if (!same) continue;
           if (std::find(out.categories.begin(), out.categories.end(), name.category) ==

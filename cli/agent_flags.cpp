@@ -76,7 +76,7 @@ void add_perception_flags(CLI::App& cmd, PerceptionFlags& flags) {
                  "rest keep their defaults, fitted to the learned detector (docs/perception.md)");
 }
 
-core::PerceptionSpec perception_from_flags(const PerceptionFlags& f) {
+core::PerceptionSpec perception_from_flags(const PerceptionFlags& f, bool hidden_objects) {
   core::PerceptionSpec p;
   auto mode = core::parse_perception_mode(f.perception);
   if (!mode) throw CommandError{"--perception: " + mode.error().what};
@@ -93,11 +93,12 @@ core::PerceptionSpec perception_from_flags(const PerceptionFlags& f) {
     if (!spec) throw CommandError{"--perception-config: " + spec.error().message()};
     p = std::move(spec).value();
   }
-  if (*mode == core::PerceptionSpec::Mode::Learned) load_detector_or_throw(f.detector);
+  if (*mode == core::PerceptionSpec::Mode::Learned)
+    load_detector_or_throw(f.detector, hidden_objects);
   return p;
 }
 
-core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
+core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objects) {
   core::AgentConfig c;
   c.agent = f.agent;
   if (!f.reasoner_config.empty()) {
@@ -120,7 +121,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f) {
   if (f.agent == "cogddn")
     if (auto ok = core::validate(c.model_backend, c.reasoner); !ok)
       throw CommandError{ok.error().message()};
-  c.perception = perception_from_flags(f.perception);
+  c.perception = perception_from_flags(f.perception, hidden_objects);
   c.memory = *core::parse_memory_mode(f.memory);
   c.kb_use = *core::parse_kb_use(f.kb_use);
   c.reflection = !f.no_reflection;

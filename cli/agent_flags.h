@@ -22,8 +22,10 @@ struct PerceptionFlags {
 // Registers --perception, --modality, --detector and --perception-config on `cmd`.
 void add_perception_flags(CLI::App& cmd, PerceptionFlags& flags);
 // The perception the flags choose; throws CommandError naming the flag on bad values, and
-// when the learned detector does not load.
-core::PerceptionSpec perception_from_flags(const PerceptionFlags& flags);
+// when the learned detector does not load. `hidden_objects` says which generator version's
+// houses the run uses, so the detector's fingerprint check compares the right one.
+core::PerceptionSpec perception_from_flags(const PerceptionFlags& flags,
+                                           bool hidden_objects = true);
 
 struct AgentFlags {
   std::string agent = "cogddn";
@@ -50,6 +52,7 @@ std::shared_ptr<const core::DetectorModel> load_detector_or_throw(const std::str
                                                                   bool hidden_objects = true);
 
 // Turns parsed flags into a config; throws CommandError with the flag's name on bad values.
-core::AgentConfig agent_config_from_flags(const AgentFlags& flags);
+// `hidden_objects` as for perception_from_flags.
+core::AgentConfig agent_config_from_flags(const AgentFlags& flags, bool hidden_objects = true);
 
 }  // namespace cogddn::cli

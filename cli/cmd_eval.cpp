@@ -81,7 +81,7 @@ void parse_shard(const std::string& text, sim::EvalConfig& c) {
 
 sim::EvalConfig config_from(const EvalOptions& o, const AgentFlags& flags) {
   sim::EvalConfig c;
-  c.agent = agent_config_from_flags(flags);
+  c.agent = agent_config_from_flags(flags, o.hidden_objects);
   core::use_default_cache(
       c.agent.model_backend);  // evaluations cache model replies unless told not to
   c.seen_scenes = o.seen_scenes;

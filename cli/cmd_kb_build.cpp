@@ -66,7 +66,7 @@ void build(const BuildOptions& o) {
   spec.scene_count = b - a + 1;
   spec.hidden_objects = o.hidden_objects;
   spec.instructions = o.instructions;
-  spec.perception = perception_from_flags(o.perception);
+  spec.perception = perception_from_flags(o.perception, o.hidden_objects);
   if (!o.no_frames) {
     const std::filesystem::path kb(o.kb);
     spec.frames_dir = o.frames.empty()

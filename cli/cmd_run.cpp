@@ -114,7 +114,7 @@ sim::RunRequest run_request(const RunOptions& o, const AgentFlags& flags) {
   req.goals = split_list(o.goals);
   req.max_steps = o.max_steps;
   req.seed = uint64_t(o.seed < 0 ? 0 : o.seed);
-  req.agent = agent_config_from_flags(flags);
+  req.agent = agent_config_from_flags(flags, o.hidden_objects);
   if (!o.start.empty()) req.start = parse_start(o.start);
   return req;
 }

@@ -38,7 +38,9 @@ MetricBlock aggregate_block(const std::vector<const EpisodeResult*>& results) {
     steps += r->steps;
     path += r->path_length_m;
     m.kb_written += r->kb_written;
-    if (!r->navigation_success) m.failures[r->failure.empty() ? "unknown" : r->failure]++;
+    if (r->navigation_success) continue;
+    m.failures[r->failure.empty() ? "unknown" : r->failure]++;
+    if (!r->cause.empty()) m.causes[r->failure + ": " + r->cause]++;
   }
   if (m.episodes == 0) return m;
   const double n = double(m.episodes);
@@ -88,6 +90,8 @@ EvalMetrics aggregate(const std::vector<EpisodeResult>& results) {
 Json metric_block_to_json(const MetricBlock& m) {
   Json failures = Json::object();
   for (const auto& [reason, n] : m.failures) failures[reason] = n;
+  Json causes = Json::object();
+  for (const auto& [cause, n] : m.causes) causes[cause] = n;
   return {{"episodes", m.episodes},
           {"nsr", m.nsr.value},
           {"nsr_ci", interval_json(m.nsr.ci)},
@@ -98,7 +102,8 @@ Json metric_block_to_json(const MetricBlock& m) {
           {"mean_steps", m.mean_steps},
           {"mean_path_length_m", m.mean_path_length_m},
           {"kb_written", m.kb_written},
-          {"failures", failures}};
+          {"failures", failures},
+          {"causes", causes}};
 }
 
 Json eval_metrics_to_json(const EvalMetrics& m) {

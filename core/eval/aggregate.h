@@ -27,6 +27,9 @@ struct MetricBlock {
   double mean_path_length_m = 0;
   long kb_written = 0;
   std::map<std::string, long> failures;  // by reason ("never matched", ...), successes left out
+  // by reason and cause ("wrong Done: Done too far from the goal"); results without causes
+  // (files from before causes were recorded) are left out
+  std::map<std::string, long> causes;
 };
 
 // Aggregates any set of results. NSR and SSR intervals are Wilson score intervals. SPL's is
@@ -50,7 +53,7 @@ struct EvalMetrics {
 EvalMetrics aggregate(const std::vector<EpisodeResult>& results);
 
 // {"episodes", "nsr", "nsr_ci": [lo, hi], "spl", "spl_ci", "ssr", "ssr_ci", "mean_steps",
-//  "mean_path_length_m", "kb_written", "failures": {...}}
+//  "mean_path_length_m", "kb_written", "failures": {...}, "causes": {...}}
 Json metric_block_to_json(const MetricBlock& m);
 // {"overall", "cells": {...}, "by_category": {...}, "rounds": [{"round", "overall", "cells"}]}
 Json eval_metrics_to_json(const EvalMetrics& m);

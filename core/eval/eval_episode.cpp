@@ -111,11 +111,17 @@ Json episode_result_to_json(const EpisodeResult& r) {
             {"ssr", r.selection_success},
             {"spl", r.spl},
             {"failure", r.failure},
+            {"cause", r.cause},
+            {"goal_seen_step", r.goal_seen_step},
             {"ever_matched", r.ever_matched},
             {"kb_written", r.kb_written},
             {"modality", r.modality},
             {"memory", r.memory_mode},
             {"episode", eval_episode_to_json(e)}};
+  if (r.called_done)
+    j["done"] = {{"category", r.done_category},
+                 {"estimated_m", r.done_estimated_m},
+                 {"score", r.done_score}};
   if (!r.usage.empty()) j["usage"] = usage_to_json(r.usage);
   return j;
 }
@@ -136,6 +142,14 @@ Result<EpisodeResult> episode_result_from_json(const JsonView& j) {
     r.selection_success = j["ssr"].boolean();
     r.spl = j["spl"].number_in(0, 1);
     r.failure = j["failure"].str();
+    // Files written before causes were recorded lack the next three.
+    if (auto v = j.get("cause")) r.cause = v->str();
+    if (auto v = j.get("goal_seen_step")) r.goal_seen_step = int(v->number_in(-1, 1e6));
+    if (auto v = j.get("done")) {
+      r.done_category = (*v)["category"].str();
+      r.done_estimated_m = (*v)["estimated_m"].number();
+      r.done_score = (*v)["score"].number_in(0, 1);
+    }
     r.ever_matched = j["ever_matched"].boolean();
     r.kb_written = int(j["kb_written"].number_in(0, 1e9));
     r.modality = j["modality"].str();

@@ -54,6 +54,13 @@ struct EpisodeResult {
   double shortest_length_m = 0;  // geodesic l; negative when no goal position is reachable
   double nearest_goal_m = 0;     // from the final position; a large number without goals
   std::string failure;           // "" on success, else "never matched", "wrong Done", ...
+  std::string cause;             // why (core/loop/failure_cause.h); "" on success
+  int goal_seen_step = -1;       // the first step a goal object was in view; -1 never
+  // At Done: the category the agent stopped at ("" when unknown or no Done), its estimated
+  // distance (m, -1 unknown) and the detector's score.
+  std::string done_category;
+  double done_estimated_m = -1;
+  double done_score = 1;
   bool ever_matched = false;
   int kb_written = 0;       // knowledge-base entries the episode wrote (merged at the end)
   std::string modality;     // what the agent used, from its step records
@@ -62,7 +69,8 @@ struct EpisodeResult {
 };
 
 // One results.jsonl line: {"index", "id", "cell", "round", "outcome": "success"|"failure",
-// "steps", "path_length_m", "shortest_length_m", "nsr", "ssr", "spl", "failure", ...,
+// "steps", "path_length_m", "shortest_length_m", "nsr", "ssr", "spl", "failure", "cause",
+// "goal_seen_step", "done": {"category", "estimated_m", "score"} (with Done), ...,
 // "episode": {...}, "usage": {...} only when a model was asked}.
 Json episode_result_to_json(const EpisodeResult& r);
 Result<EpisodeResult> episode_result_from_json(const JsonView& j);

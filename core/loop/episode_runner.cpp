@@ -45,8 +45,12 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.spec = spec;
   EpisodeStepper stepper(env, agent, spec, episode_seed);
   stepper.reset();
+  GoalTrail trail(oracle.objects_of(spec.goal_categories));
   while (!stepper.over()) {
+    // The frame the step decides on, before stepping replaces it.
+    const std::shared_ptr<const Frame> frame = stepper.current().frame;
     StepResult step = stepper.step();
+    trail.observe(frame.get(), step.record);
     // Traces keep the step that says why no action came (e.g. a model that failed).
     const bool keep_going = !on_step || on_step(step.record);
     out.records.push_back(std::move(step.record));
@@ -63,6 +67,12 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
                         success_m);
   out.score = score_episode(out.end);
   out.failure = classify_failure(out);
+  const StepRecord* done_record =
+      out.end.called_done && !out.records.empty() ? &out.records.back() : nullptr;
+  if (done_record) out.done = done_choice(*done_record, spec.goal_categories);
+  out.cause = failure_cause(failure_reason_name(out.failure), trail, done_record,
+                            spec.goal_categories, out.score.nearest_goal_m);
+  out.goal_seen_step = trail.first_seen_step();
   out.experiences = agent.take_experiences();
   out.wall_ms = ms_since(t_start);
   return out;

@@ -13,6 +13,7 @@
 #include "core/eval/metrics.h"
 #include "core/loop/agent.h"
 #include "core/loop/episode_stepper.h"
+#include "core/loop/failure_cause.h"
 
 namespace cogddn::core {
 
@@ -26,7 +27,10 @@ struct EpisodeOutcome {
   EpisodeEnd end;  // what the metrics saw
   EpisodeScore score;
   FailureReason failure = FailureReason::None;
-  int steps = 0;  // actions executed
+  std::string cause;               // failure_cause: "" on success
+  int goal_seen_step = -1;         // the first step a goal object was in view (-1: never)
+  std::optional<DoneChoice> done;  // what the agent stopped at, when it called Done
+  int steps = 0;                   // actions executed
   bool ever_matched = false;
   double wall_ms = 0;
   std::vector<KbEntry> experiences;  // written by the agent, for the merge

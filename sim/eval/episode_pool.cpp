@@ -25,6 +25,13 @@ core::EpisodeResult episode_result(const core::EvalEpisode& e, const core::Episo
   r.shortest_length_m = out.end.shortest_length_m;
   r.nearest_goal_m = out.score.nearest_goal_m;
   r.failure = core::failure_reason_name(out.failure);
+  r.cause = out.cause;
+  r.goal_seen_step = out.goal_seen_step;
+  if (out.done) {
+    r.done_category = out.done->category;
+    r.done_estimated_m = out.done->estimated_m;
+    r.done_score = out.done->score;
+  }
   r.ever_matched = out.ever_matched;
   r.kb_written = int(out.experiences.size());
   r.usage = core::sum_usage(out);

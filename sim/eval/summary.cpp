@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "core/common/file_write.h"
 #include "core/common/utf8.h"
@@ -142,6 +143,35 @@ core::Json make_summary(const SummaryInputs& in) {
   return out;
 }
 
+namespace {
+
+// Failures by kind and cause, a row per cause, a column per cell.
+std::string causes_markdown(const core::EvalMetrics& m) {
+  std::set<std::string> causes;
+  for (const auto& [cell, b] : m.cells)
+    for (const auto& [cause, n] : b.causes) causes.insert(cause);
+  if (causes.empty()) return "";
+  std::string out =
+      "\n### Causes\n\nWhat the evaluator saw of the goals along the way (their pixels in "
+      "every frame; the agent never reads them) beside the agent's records: "
+      "core/loop/failure_cause.h.\n\n| Failure: cause |";
+  for (const auto& [cell, b] : m.cells) out += " " + cell + " |";
+  out += "\n|---|";
+  for (size_t i = 0; i < m.cells.size(); ++i) out += "---:|";
+  out += "\n";
+  for (const std::string& cause : causes) {
+    out += "| " + cause + " |";
+    for (const auto& [cell, b] : m.cells) {
+      auto it = b.causes.find(cause);
+      out += " " + std::to_string(it == b.causes.end() ? 0 : it->second) + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m) {
   const core::TableRow row = summary_row(in, m);
   std::vector<std::string> cells;
@@ -181,6 +211,7 @@ std::string summary_markdown(const SummaryInputs& in, const core::EvalMetrics& m
            count("never matched") + " | " + count("wrong Done") + " | " + count("timed out") +
            " | " + count("stuck") + " | " + count("agent failed") + " |\n";
   }
+  out += causes_markdown(m);
   out += episodes_markdown(in);
   if (!in.warnings.empty()) {
     out += "\n## Warnings\n\n";

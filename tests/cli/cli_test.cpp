@@ -124,6 +124,19 @@ TEST(LearnedPerception, RunsAnEpisodeFromRgbAloneWithTheShippedModel) {
   fs::remove_all(out);
 }
 
+TEST(LearnedPerception, TheFingerprintCheckComparesTheHousesTheRunUses) {
+  // Without hidden objects the run's houses are generator version 1's, which the shipped
+  // model was not trained on: the warning says so (and only then, per the test above).
+  const std::string out = fresh_out("learned-v1");
+  const Outcome o =
+      run({"run", "--seed", "7", "--demand", "I am thirsty", "--perception", "learned",
+           "--hidden-objects", "none", "--max-steps", "2", "--quiet", "--out", out});
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("generator version: trained on houses of version"), std::string::npos)
+      << o.output;
+  fs::remove_all(out);
+}
+
 TEST(LearnedPerception, AKbBuildWithTheLearnedDetectorTagsItsEntriesWithTheModality) {
   const std::string dir = fresh_out("learned-kb");
   fs::create_directories(dir);

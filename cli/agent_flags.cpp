@@ -41,6 +41,11 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
   cmd.add_flag("--no-reflection", f->no_reflection, "switch off the analytic process (System II)");
   cmd.add_flag("--exploit-sequences", f->exploit_sequences,
                "exploit emits action sequences (an ablation)");
+  cmd.add_option("--stop-min-success", f->stop_min_success,
+                 "calibrated stopping: no Done where past stops of the same category, distance "
+                 "and score succeeded less often than this (0 = off; docs/knowledge_base.md)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--matcher", f->matcher, "learned, or oracle (the episode's true categories)")
       ->check(CLI::IsMember({"learned", "oracle"}));
   cmd.add_option(
@@ -126,6 +131,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objec
   c.kb_use = *core::parse_kb_use(f.kb_use);
   c.reflection = !f.no_reflection;
   c.exploit_single_action = !f.exploit_sequences;
+  c.stop_min_success = f.stop_min_success;
   c.oracle_matcher = f.matcher == "oracle";
   c.train_instructions = f.train_instructions;
   return c;

@@ -39,6 +39,7 @@ struct AgentFlags {
   std::string kb_use = "exploit";
   bool no_reflection = false;
   bool exploit_sequences = false;
+  double stop_min_success = 0.4;
   std::string matcher = "learned";
   std::string train_instructions;
 };

@@ -92,6 +92,8 @@ struct KbSnapshot::Frozen {
   RetrievalIndex index;
   mutable std::once_flag fingerprint_once;
   mutable std::string fingerprint;
+  mutable std::once_flag stops_once;
+  mutable StopCalibration stops;
 };
 
 KbSnapshot::KbSnapshot() : KbSnapshot(RetrievalIndex{}) {}
@@ -115,6 +117,12 @@ KbResult<KbSnapshot> KbSnapshot::load(const KbStore& store) {
   RetrievalIndex index;
   for (KbEntry& e : all->upserted) index.upsert(std::make_shared<const KbEntry>(std::move(e)));
   return KbSnapshot(std::move(index));
+}
+
+const StopCalibration& KbSnapshot::stops() const {
+  std::call_once(frozen_->stops_once,
+                 [this] { frozen_->stops = StopCalibration(frozen_->index.entries()); });
+  return frozen_->stops;
 }
 
 std::string KbSnapshot::fingerprint() const {

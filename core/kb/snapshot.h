@@ -12,6 +12,7 @@
 
 #include "core/kb/kb_result.h"
 #include "core/kb/retrieval.h"
+#include "core/kb/stop_calibration.h"
 
 namespace cogddn::core {
 
@@ -36,6 +37,8 @@ class KbSnapshot {
   // 16 hex digits identifying the content (ids, sources, situations, D, R, S, tags; not
   // timestamps): for an evaluation's provenance. Computed on first use.
   std::string fingerprint() const;
+  // The stop entries, for calibrated stopping. Computed on first use.
+  const StopCalibration& stops() const;
 
  private:
   explicit KbSnapshot(RetrievalIndex index);
@@ -59,6 +62,8 @@ class EpisodeKb {
   // The entries written so far, in order (their ids are the local ones).
   const std::vector<KbEntry>& written() const { return written_; }
   const KbSnapshot& snapshot() const { return snapshot_; }
+  // The snapshot's stop entries (an episode writes its own only when it ends).
+  const StopCalibration& stops() const { return snapshot_.stops(); }
   // Reads the shared part from a newer snapshot (a live store moved on); own entries stay.
   void set_snapshot(KbSnapshot snapshot) { snapshot_ = std::move(snapshot); }
 

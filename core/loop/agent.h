@@ -25,6 +25,12 @@ Observation restrict_observation(const Observation& obs, ObservationAccess acces
 // RGB and depth, oracle and noisy everything (they box the renderer's segmentation).
 ObservationAccess access_for(const PerceptionSpec& perception);
 
+// How an episode ended, as the evaluator tells the agent's analytic process afterwards.
+struct EpisodeFeedback {
+  bool called_done = false;
+  bool succeeded = false;  // NSR's indicator: a goal within reach and in view at Done
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
@@ -41,6 +47,8 @@ class Agent {
   // Knowledge-base entries the episode wrote (reflection), in the order they were made;
   // the caller merges them into the store.
   virtual std::vector<KbEntry> take_experiences() { return {}; }
+  // How the episode ended, before take_experiences(): what the analytic process learns from.
+  virtual void observe_outcome(const EpisodeFeedback&) {}
   // What the agent reads of each observation (everything unless it says otherwise).
   virtual ObservationAccess access() const { return {}; }
 };

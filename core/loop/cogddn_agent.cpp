@@ -8,6 +8,7 @@
 #include "core/common/rng.h"
 #include "core/loop/situation_builder.h"
 #include "core/perception/camera_frame.h"
+#include "core/reason/builtin/geometry_text.h"
 
 namespace cogddn::core {
 
@@ -54,6 +55,8 @@ void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
   target_.reset();
   last_.reset();
   pending_hindrance_.reset();
+  stop_.reset();
+  rejected_tracks_.clear();
 }
 
 std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
@@ -72,9 +75,12 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
           pick = &m;
     }
     const Detection& d = dets[pick->detection];
-    target_ = Remembered{d.instance_id, pick->category,
-                         level_to_world(d.box3d.center, obs.pose, spec_.camera_height_m), d.box,
-                         obs.step};
+    target_ = Remembered{d.instance_id,
+                         pick->category,
+                         level_to_world(d.box3d.center, obs.pose, spec_.camera_height_m),
+                         d.box,
+                         obs.step,
+                         d.score};
     TargetEstimate t = target_from_detection(d, spec_.camera_height_m);
     t.category = pick->category;
     return t;
@@ -90,7 +96,8 @@ std::optional<TargetEstimate> CogDdnAgent::track_target(const Observation& obs,
                         target_->world.y,
                         false,
                         std::nullopt,
-                        obs.step - target_->last_seen_step};
+                        obs.step - target_->last_seen_step,
+                        target_->score};
 }
 
 StepRecord CogDdnAgent::decide(const Observation& obs) {
@@ -131,6 +138,13 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
   std::optional<MatchStep> m = match(view, rec);
   rec.timings.match_ms = ms_since(t0);
   if (!m) return rec;  // the matcher's model failed and no fallback is configured: no action
+  if (!rejected_tracks_.empty()) {
+    // Targets calibrated stopping refused stay refused for the episode.
+    std::erase_if(m->matched, [&](const Match& x) {
+      return rejected_tracks_.count(dets[x.detection].instance_id);
+    });
+    rec.matched = m->matched;
+  }
   const std::optional<TargetEstimate> target = track_target(obs, dets, m->matched);
 
   // Decide: System II after a hindrance, the rest of a correction, or System I.
@@ -141,15 +155,26 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     d = reflect(view, target.has_value(), rec);
   else if (!correction_.empty() && !(target && last_ && last_->process == KbProcess::Explore))
     d = continue_correction(target.has_value(), rec);
-  else if (target)
+  else if (target) {
     d = exploit(view, m->matched, *target, rec);
-  else
+    if (!d.rejected_target.empty()) {
+      const std::string why = std::move(d.rejected_target);
+      d = explore(view, m->candidates, rec);
+      d.thought.reasoning = why + " " + d.thought.reasoning;
+    }
+  } else
     d = explore(view, m->candidates, rec);
   rec.timings.decide_ms = ms_since(t0);
 
   if (d.thought.failed) d.action.reset();
   rec.action = d.action;
-  if (d.action == Action::Done) rec.selected_box = d.thought.selected_box;
+  if (d.action == Action::Done) {
+    rec.selected_box = d.thought.selected_box;
+    if (target)
+      stop_ = StopMoment{make_situation(KbProcess::Exploit, fs, obs.pose, target, obstacle_flag_,
+                                        perception_input_),
+                         d.thought.selected_box, target->score, obs.step};
+  }
   rec.queue.assign(correction_.empty() ? plan_.begin() : correction_.begin(),
                    correction_.empty() ? plan_.end() : correction_.end());
   match_exchanges.insert(match_exchanges.end(), d.thought.exchanges.begin(),
@@ -284,6 +309,10 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
                   map(),   examples, spec_.exploit_single_action};
   d.thought = reasoner_->exploit(in);
   rec.process = d.thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
+  if (!d.thought.decision.empty() && d.thought.decision.front() == Action::Done &&
+      spec_.stop_min_success > 0 && kb_use_allows(spec_.kb_use, KbProcess::Exploit))
+    check_stop(view, target, d, rec);
+  if (!d.rejected_target.empty()) return d;
   if (!d.thought.decision.empty()) {
     d.action = d.thought.decision.front();
     plan_.assign(d.thought.decision.begin() + 1, d.thought.decision.end());
@@ -318,6 +347,63 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
   plan_.assign(d.thought.decision.begin(), d.thought.decision.end());
   if (!plan_.empty()) d.action = plan_.front(), plan_.pop_front();
   return d;
+}
+
+namespace {
+
+// "#12, #40 and #41" (at most four shown).
+std::string entry_list(const std::vector<int64_t>& ids) {
+  std::string out;
+  const size_t shown = std::min<size_t>(ids.size(), 4);
+  for (size_t i = 0; i < shown; ++i)
+    out += (i == 0                                  ? ""
+            : i + 1 == shown && shown == ids.size() ? " and "
+                                                    : ", ") +
+           std::string("#") + std::to_string(ids[i]);
+  if (shown < ids.size()) out += ", ...";
+  return out;
+}
+
+std::string score_text(double score) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.2f", score);
+  return text;
+}
+
+// A MoveAhead fits: a 0.25 m step, the body's 0.2 m radius and a margin (exploit_policy.h).
+constexpr double kStepClearanceM = 0.53;
+
+}  // namespace
+
+void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Decision& d,
+                             StepRecord& rec) {
+  const StopEvidence ev =
+      kb_->stops().evidence({target.category, perception_input_, target.distance_m, target.score});
+  if (ev.count() == 0) return;
+  for (int64_t id : ev.entries) rec.kb_consulted.push_back(id);
+  const std::string past = std::to_string(ev.succeeded) + " of " + std::to_string(ev.count()) +
+                           " past stops at a " + target.category + " seen like this (about " +
+                           fixed1(target.distance_m) + " m, score " + score_text(target.score) +
+                           ": " + entry_list(ev.entries) + ")";
+  if (ev.success_rate() >= spec_.stop_min_success) {
+    d.thought.reasoning += " Stopping succeeded in " + past + ".";
+    return;
+  }
+  rec.process = StepProcess::ExploitKb;
+  const bool closer = target.distance_m > spec_.stop_closer_m &&
+                      std::abs(target.bearing_deg) <= 15 &&
+                      view.free_space.ahead_clear_m >= kStepClearanceM;
+  if (closer) {
+    d.thought.reasoning = "Stopping succeeded in only " + past + ", so I move closer first.";
+    d.thought.decision = {Action::MoveAhead};
+    d.thought.selected_box.reset();
+    d.action = Action::MoveAhead;
+    return;
+  }
+  if (target_) rejected_tracks_.insert(target_->instance_id);
+  target_.reset();
+  d.rejected_target = "The " + target.category +
+                      " here is not to be trusted: stopping succeeded in only " + past + ".";
 }
 
 std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation& s,
@@ -356,6 +442,32 @@ void CogDdnAgent::observe_manual(const Observation&, Action action, const ActRes
   correction_.clear();
   pending_hindrance_.reset();
   hindrance_.acknowledge();
+}
+
+void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
+  if (!spec_.reflection || !f.called_done || !stop_ || !kb_) return;
+  // System II after the episode: how the stop went is an experience of its own.
+  const Situation& s = stop_->situation;
+  const std::string& category = s.target_categories.front();
+  KbEntry e;
+  e.source = KbSource::Reflection;
+  e.demand = demand_;
+  e.situation = s;
+  e.done_box = stop_->box;
+  e.decision = {Action::Done};
+  e.description = "I stopped at the " + category + " " + describe_distance(s.target_distance_m) +
+                  " away, " + describe_bearing(s.target_bearing_deg) + " (detector score " +
+                  score_text(stop_->score) + ").";
+  e.reasoning = f.succeeded ? "Stopping there succeeded: a goal was within reach and in view."
+                            : "Stopping there failed: nothing within reach and in view satisfied "
+                              "the demand. Where a " +
+                                  category + " looks like this I get closer or look on.";
+  e.tags = {kStopTag, f.succeeded ? kStopSucceededTag : kStopFailedTag,
+            stop_score_tag(stop_->score), "exploit"};
+  e.episode_id = spec_.episode_id;
+  e.step = stop_->step;
+  kb_->add(std::move(e));
+  stop_.reset();
 }
 
 std::vector<KbEntry> CogDdnAgent::take_experiences() {

@@ -11,6 +11,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,12 @@ struct CogDdnSpec {
   bool exploit_single_action = true;  // false: exploit emits sequences (the paper's ablation)
   int kb_neighbours = 4;
   int target_memory_steps = 6;  // how long a target that left the view is still approached
+  // Calibrated stopping (with --kb-use exploit or all): no Done where past stops of the same
+  // category, perception, distance and score succeeded less often than this (chosen on the
+  // development split, docs/knowledge_base.md) ...
+  double stop_min_success = 0.4;
+  // ... but a step closer first when the target is farther than this and the way is clear.
+  double stop_closer_m = 0.7;
   PerceptionSpec perception;
   HindranceSpec hindrance;
   // The true goal categories (--matcher oracle): separates matching from navigation errors.
@@ -60,6 +67,8 @@ class CogDdnAgent : public Agent {
   void observe_result(const StepRecord& record, const ActResult& result) override;
   void observe_manual(const Observation& obs, Action action, const ActResult& result) override;
   std::vector<KbEntry> take_experiences() override;
+  // A Done's outcome becomes a stop entry (with reflection on).
+  void observe_outcome(const EpisodeFeedback& feedback) override;
   ObservationAccess access() const override { return access_for(spec_.perception); }
 
   const CogDdnSpec& spec() const { return spec_; }
@@ -74,6 +83,14 @@ class CogDdnAgent : public Agent {
     Vec3 world;  // centre, world frame (odometry)
     std::optional<PixelBox> box;
     int last_seen_step = 0;
+    double score = 1;
+  };
+  // The Done of this episode, kept until its outcome is known.
+  struct StopMoment {
+    Situation situation;
+    std::optional<PixelBox> box;
+    double score = 1;
+    int step = 0;
   };
   // The state a decision was made in, kept for reflection.
   struct Snapshot {
@@ -98,6 +115,8 @@ class CogDdnAgent : public Agent {
     Thought thought;
     std::optional<Action> action;
     KbProcess process = KbProcess::Explore;  // the kind reflection later reasons about
+    // Calibrated stopping refused the Done and the target: explore instead, saying why.
+    std::string rejected_target;
   };
 
   // nullopt when the matcher's model failed (the record says why).
@@ -107,6 +126,9 @@ class CogDdnAgent : public Agent {
   Decision exploit(const View& view, const std::vector<Match>& matched,
                    const TargetEstimate& target, StepRecord& rec);
   Decision explore(const View& view, const std::vector<std::string>& candidates, StepRecord& rec);
+  // Calibrated stopping: `d` (a Done on `target`) kept, turned into a step closer, or the
+  // target rejected, as past stops like it went.
+  void check_stop(const View& view, const TargetEstimate& target, Decision& d, StepRecord& rec);
   // The nearest experiences for `process` when --kb-use allows it, noted in the record.
   std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
   // The corrected experience reflection stores for the snapshot before hindrance `h`.
@@ -138,6 +160,8 @@ class CogDdnAgent : public Agent {
   std::optional<Remembered> target_;
   std::optional<Snapshot> last_;
   std::optional<Hindrance> pending_hindrance_;
+  std::optional<StopMoment> stop_;
+  std::set<uint32_t> rejected_tracks_;  // targets calibrated stopping refused
 };
 
 }  // namespace cogddn::core

@@ -73,6 +73,7 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.cause = failure_cause(failure_reason_name(out.failure), trail, done_record,
                             spec.goal_categories, out.score.nearest_goal_m);
   out.goal_seen_step = trail.first_seen_step();
+  agent.observe_outcome({out.end.called_done, out.score.navigation_success});
   out.experiences = agent.take_experiences();
   out.wall_ms = ms_since(t_start);
   return out;

@@ -25,7 +25,7 @@ Situation make_situation(KbProcess process, const FreeSpaceProfile& fs, const Po
 
 TargetEstimate target_from_detection(const Detection& d, double camera_height_m) {
   return {d.category, d.bearing_deg, d.distance_m, d.box3d.center.y + camera_height_m, true, d.box,
-          0};
+          0,          d.score};
 }
 
 }  // namespace cogddn::core

@@ -45,6 +45,7 @@ struct TargetEstimate {
   bool in_view = false;         // detected in the current frame
   std::optional<PixelBox> box;  // its 2D box when in view
   int steps_since_seen = 0;
+  double score = 1;  // the detector's confidence in it (1 for exact detections)
 };
 
 struct MatchInput {

@@ -22,7 +22,8 @@ struct AgentConfig {
   KbUse kb_use = KbUse::Exploit;
   bool reflection = true;
   bool exploit_single_action = true;
-  bool oracle_matcher = false;  // --matcher oracle
+  double stop_min_success = 0.4;  // calibrated stopping (cogddn_agent.h); 0 = off
+  bool oracle_matcher = false;    // --matcher oracle
   // What the matcher learns from: a DDN-format file or demands.json:part; "" = the
   // embedded default (assets/demands.json:seen).
   std::string train_instructions;

@@ -45,6 +45,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.kb_use = config.kb_use;
   spec.reflection = config.reflection;
   spec.exploit_single_action = config.exploit_single_action;
+  spec.stop_min_success = config.stop_min_success;
   spec.perception = config.perception;
   if (config.oracle_matcher) spec.oracle_categories = ctx.goal_categories;
   spec.frame_path_prefix = ctx.frame_path_prefix;

@@ -1,0 +1,83 @@
+#include "core/kb/stop_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace cogddn::core {
+
+namespace {
+
+constexpr const char* kScorePrefix = "score:";
+
+bool has_tag(const KbEntry& e, const char* tag) {
+  return std::find(e.tags.begin(), e.tags.end(), tag) != e.tags.end();
+}
+
+// The score's band: floored to a tenth.
+double score_band(double score) {
+  return std::floor(std::clamp(score, 0.0, 1.0) * 10 + 1e-9) / 10;
+}
+
+}  // namespace
+
+std::string stop_score_tag(double score) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%s%.1f", kScorePrefix, score_band(score));
+  return text;
+}
+
+std::optional<double> stop_score_of(const KbEntry& e) {
+  for (const std::string& t : e.tags)
+    if (t.rfind(kScorePrefix, 0) == 0) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str() + 6, &end);
+      if (end && *end == '\0' && v >= 0 && v <= 1) return v;
+    }
+  return std::nullopt;
+}
+
+std::optional<bool> stop_outcome_of(const KbEntry& e) {
+  if (!has_tag(e, kStopTag) || e.situation.target_categories.empty()) return std::nullopt;
+  if (has_tag(e, kStopSucceededTag)) return true;
+  if (has_tag(e, kStopFailedTag)) return false;
+  return std::nullopt;
+}
+
+StopCalibration::StopCalibration(const std::vector<std::shared_ptr<const KbEntry>>& entries) {
+  for (const auto& e : entries)
+    if (e) add(*e);
+}
+
+void StopCalibration::add(const KbEntry& e) {
+  const std::optional<bool> outcome = stop_outcome_of(e);
+  if (!outcome) return;
+  stops_[{e.situation.perception, e.situation.target_categories.front()}].push_back(
+      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome});
+  ++size_;
+}
+
+StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) const {
+  StopEvidence out;
+  auto it = stops_.find({q.perception, q.category});
+  if (it == stops_.end()) return out;
+  // The query's score is banded as the entries' are, so equal bands compare equal.
+  const double score = score_band(q.score);
+  std::vector<std::pair<double, const Stop*>> near;
+  for (const Stop& s : it->second) {
+    const double dd = std::abs(s.distance_m - q.distance_m);
+    const double ds = std::abs(s.score - score);
+    if (dd > p.distance_window_m + 1e-9 || ds > p.score_window + 1e-9) continue;
+    near.push_back({dd / p.distance_window_m + ds / std::max(p.score_window, 1e-9), &s});
+  }
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second->id < b.second->id;
+  });
+  for (const auto& [_, s] : near) {
+    (s->succeeded ? out.succeeded : out.failed)++;
+    out.entries.push_back(s->id);
+  }
+  return out;
+}
+
+}  // namespace cogddn::core

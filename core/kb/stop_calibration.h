@@ -1,0 +1,72 @@
+// Calibrated stopping: how Done went before at a target like this one. The analytic process
+// writes a stop entry for every Done it learns the outcome of (an exploit situation with
+// the category, the estimated distance and bearing, the selected box, the detector's score
+// as the tag "score:0.4" and "stop-succeeded" or "stop-failed"); before a Done the fast
+// process asks for the stops of the same category and perception at a similar distance and
+// score, and does not stop where they mostly failed (docs/knowledge_base.md).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/kb/entry.h"
+
+namespace cogddn::core {
+
+inline constexpr const char* kStopTag = "stop";
+inline constexpr const char* kStopSucceededTag = "stop-succeeded";
+inline constexpr const char* kStopFailedTag = "stop-failed";
+
+// "score:0.4": the detector's score floored to a tenth (1 for exact detections).
+std::string stop_score_tag(double score);
+// The score a stop entry's tags hold; nullopt when none does.
+std::optional<double> stop_score_of(const KbEntry& entry);
+// Whether an entry is a stop entry, and how that stop went (nullopt: not a stop entry).
+std::optional<bool> stop_outcome_of(const KbEntry& entry);
+
+struct StopQuery {
+  std::string category;
+  std::string perception;  // Situation::perception
+  double distance_m = 0;   // the agent's estimate
+  double score = 1;
+};
+
+struct StopEvidence {
+  int succeeded = 0, failed = 0;
+  std::vector<int64_t> entries;  // the stops it drew on, nearest first (at most a few shown)
+  // (succeeded + 1) / (succeeded + failed + 2): no evidence says even odds
+  double success_rate() const { return (succeeded + 1.0) / (succeeded + failed + 2.0); }
+  int count() const { return succeeded + failed; }
+};
+
+struct StopParams {
+  double distance_window_m = 0.35;  // stops this much nearer or farther count
+  double score_window = 0.15;       // ... and this much more or less confident
+};
+
+// The stop entries of a knowledge base, by perception and category.
+class StopCalibration {
+ public:
+  StopCalibration() = default;
+  explicit StopCalibration(const std::vector<std::shared_ptr<const KbEntry>>& entries);
+  void add(const KbEntry& entry);
+
+  StopEvidence evidence(const StopQuery& q, const StopParams& p = {}) const;
+  size_t size() const { return size_; }
+
+ private:
+  struct Stop {
+    int64_t id;
+    double distance_m, score;
+    bool succeeded;
+  };
+  std::map<std::pair<std::string, std::string>, std::vector<Stop>> stops_;  // perception, cat
+  size_t size_ = 0;
+};
+
+}  // namespace cogddn::core

@@ -1,0 +1,152 @@
+// Calibrated stopping: the stop entries the analytic process writes after a Done, and the
+// fast process's Done that they keep, turn into a step closer, or refuse.
+#include "core/kb/stop_calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/kb/store.h"
+#include "core/loop/cogddn_agent.h"
+#include "core/reason/builtin/builtin_reasoner.h"
+#include "core/runtime/agent_factory.h"
+#include "tests/core/fake_environment.h"
+
+namespace cogddn::core {
+namespace {
+
+KbEntry stop_entry(int64_t id, const std::string& category, double distance_m, double score,
+                   bool succeeded, const std::string& perception = "RGB") {
+  KbEntry e;
+  e.id = id;
+  e.source = KbSource::Reflection;
+  e.situation.process = KbProcess::Exploit;
+  e.situation.target_categories = {category};
+  e.situation.target_distance_m = distance_m;
+  e.situation.perception = perception;
+  e.decision = {Action::Done};
+  e.tags = {kStopTag, succeeded ? kStopSucceededTag : kStopFailedTag, stop_score_tag(score)};
+  return e;
+}
+
+TEST(StopCalibration, CountsStopsOfTheSameCategoryPerceptionDistanceAndScore) {
+  StopCalibration c;
+  c.add(stop_entry(1, "Bed", 1.2, 0.7, false));
+  c.add(stop_entry(2, "Bed", 1.1, 0.75, false));
+  c.add(stop_entry(3, "Bed", 0.8, 0.7, true));           // 0.4 m nearer: outside the window
+  c.add(stop_entry(8, "Bed", 1.0, 0.8, true));           // inside it
+  c.add(stop_entry(4, "Bed", 1.2, 0.3, true));           // another score band
+  c.add(stop_entry(5, "Sofa", 1.2, 0.7, true));          // another category
+  c.add(stop_entry(6, "Bed", 1.2, 0.7, true, "RGB-D"));  // another perception
+  KbEntry plain = stop_entry(7, "Bed", 1.2, 0.7, true);  // not a stop entry
+  plain.tags = {"reflection"};
+  c.add(plain);
+  EXPECT_EQ(c.size(), 7u);
+
+  const StopEvidence e = c.evidence({"Bed", "RGB", 1.2, 0.72});
+  EXPECT_EQ(e.failed, 2);
+  EXPECT_EQ(e.succeeded, 1);
+  EXPECT_EQ(e.entries.front(), 1);  // the nearest first
+  EXPECT_NEAR(e.success_rate(), 2.0 / 5.0, 1e-12);
+  EXPECT_EQ(c.evidence({"Chair", "RGB", 1.2, 0.7}).count(), 0);
+  EXPECT_NEAR(StopEvidence{}.success_rate(), 0.5, 1e-12);
+  EXPECT_EQ(stop_score_tag(0.749), "score:0.7");
+  EXPECT_EQ(stop_score_of(stop_entry(9, "Bed", 1, 0.41, true)), 0.4);
+}
+
+using test::FakeEnvironment;
+using test::SceneBox;
+using test::SyntheticScene;
+
+CogDdnAgent mug_agent(KbSnapshot kb) {
+  auto m = shared_matcher("");
+  EXPECT_TRUE(m.ok());
+  CogDdnSpec spec;
+  spec.perception.mode = PerceptionSpec::Mode::Oracle;
+  spec.oracle_categories = std::vector<std::string>{"Mug"};
+  return CogDdnAgent(spec, std::make_shared<BuiltinReasoner>(*m), std::move(kb));
+}
+
+// Decides and acts until Done; the records.
+std::vector<StepRecord> drive_to_done(Agent& agent, Environment& env) {
+  std::vector<StepRecord> out;
+  for (int i = 0; i < 40; ++i) {
+    StepRecord r = agent.decide(env.observe());
+    if (!r.action) break;
+    const ActResult res = env.act(*r.action);
+    agent.observe_result(r, res);
+    out.push_back(r);
+    if (*r.action == Action::Done) break;
+  }
+  return out;
+}
+
+// One episode toward a mug; its Done's outcome is reported as `succeeded`; the stop entry
+// goes into a fresh store, and a fresh agent meets the pose of that Done again.
+struct Replayed {
+  StepRecord first_done;
+  StepRecord again;
+  int64_t entry_id = 0;
+};
+Replayed stop_then_meet_again(bool succeeded) {
+  namespace fs = std::filesystem;
+  SyntheticScene scene;
+  scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.3, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
+  FakeEnvironment env(scene);
+  env.reset({{0, 0}, 0, 0});
+  CogDdnAgent agent = mug_agent({});
+  agent.reset("I want a hot drink", 1);
+  Replayed out;
+  const auto records = drive_to_done(agent, env);
+  EXPECT_FALSE(records.empty());
+  if (records.empty()) return out;
+  out.first_done = records.back();
+  EXPECT_EQ(out.first_done.action, Action::Done);
+  agent.observe_outcome({true, succeeded});
+  const std::vector<KbEntry> written = agent.take_experiences();
+  EXPECT_EQ(written.size(), 1u);
+  if (written.size() != 1) return out;
+  EXPECT_EQ(stop_outcome_of(written[0]), succeeded);
+  EXPECT_EQ(written[0].situation.target_categories, std::vector<std::string>{"Mug"});
+
+  const fs::path dir = fs::temp_directory_path() / ("cogddn_stop_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto store = KbStore::open((dir / "kb.sqlite").string());
+  EXPECT_TRUE(store.ok());
+  auto ids = (*store)->insert_batch(written);
+  EXPECT_TRUE(ids.ok());
+  out.entry_id = ids->front();
+  auto snapshot = KbSnapshot::load(**store);
+  EXPECT_TRUE(snapshot.ok());
+  CogDdnAgent wiser = mug_agent(*snapshot);
+  wiser.reset("I want a hot drink", 1);
+  FakeEnvironment again(scene);
+  again.reset(out.first_done.pose);
+  out.again = wiser.decide(again.observe());
+  fs::remove_all(dir);
+  return out;
+}
+
+TEST(CalibratedStopping, AFailedStopChangesTheDecisionInTheSameSituation) {
+  const Replayed r = stop_then_meet_again(false);
+  ASSERT_TRUE(r.again.action);
+  EXPECT_NE(*r.again.action, Action::Done) << r.again.thought.reasoning;
+  ASSERT_FALSE(r.again.kb_consulted.empty());
+  EXPECT_EQ(r.again.kb_consulted.front(), r.entry_id);
+  const std::string& why = r.again.thought.reasoning;
+  EXPECT_NE(why.find("#" + std::to_string(r.entry_id)), std::string::npos) << why;
+  EXPECT_NE(why.find("0 of 1 past stops at a Mug"), std::string::npos) << why;
+}
+
+TEST(CalibratedStopping, ASucceededStopKeepsTheDoneAndSaysSo) {
+  const Replayed r = stop_then_meet_again(true);
+  ASSERT_TRUE(r.again.action);
+  EXPECT_EQ(*r.again.action, Action::Done);
+  EXPECT_NE(r.again.thought.reasoning.find("Stopping succeeded in 1 of 1 past stops at a Mug"),
+            std::string::npos)
+      << r.again.thought.reasoning;
+}
+
+}  // namespace
+}  // namespace cogddn::core

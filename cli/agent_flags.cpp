@@ -46,6 +46,10 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                  "and score succeeded less often than this (0 = off; docs/knowledge_base.md)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_flag("--exploration-prior", f->exploration_prior,
+               "head for landmarks the knowledge base says the wanted categories were found "
+               "with (off by default: it cost SPL on the development split; "
+               "docs/knowledge_base.md)");
   cmd.add_option("--matcher", f->matcher, "learned, or oracle (the episode's true categories)")
       ->check(CLI::IsMember({"learned", "oracle"}));
   cmd.add_option(
@@ -132,6 +136,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objec
   c.reflection = !f.no_reflection;
   c.exploit_single_action = !f.exploit_sequences;
   c.stop_min_success = f.stop_min_success;
+  c.exploration_prior = f.exploration_prior;
   c.oracle_matcher = f.matcher == "oracle";
   c.train_instructions = f.train_instructions;
   return c;

@@ -39,7 +39,8 @@ struct AgentFlags {
   std::string kb_use = "exploit";
   bool no_reflection = false;
   bool exploit_sequences = false;
-  double stop_min_success = 0.4;
+  double stop_min_success = 0.3;
+  bool exploration_prior = false;
   std::string matcher = "learned";
   std::string train_instructions;
 };

@@ -21,7 +21,7 @@ struct ReportOptions {
   std::string merge_kb;
   std::vector<std::string> compare_dirs;
   std::string compare_out;
-  std::string compare_labels = "before,after";
+  std::string before_label = "before", after_label = "after";
   int bootstrap = 10000;
   uint64_t seed = 1;
 };
@@ -33,8 +33,7 @@ std::vector<core::EpisodeResult> results_of(const std::string& dir) {
 }
 
 void run_compare(const ReportOptions& o) {
-  const std::vector<std::string> labels = split_list(o.compare_labels);
-  if (labels.size() != 2) throw CommandError{"--labels: give two names, e.g. before,after"};
+  const std::vector<std::string> labels = {o.before_label, o.after_label};
   auto c = core::compare_paired(results_of(o.compare_dirs[0]), results_of(o.compare_dirs[1]),
                                 o.bootstrap, o.seed);
   if (!c) throw CommandError{c.error().message()};
@@ -86,7 +85,9 @@ void add_report_commands(CLI::App& app) {
       ->required()
       ->expected(2);
   compare->add_option("-o,--out", o->compare_out, "Folder for compare.json and compare.md");
-  compare->add_option("--labels", o->compare_labels, "Names of the two sides")
+  compare->add_option("--before-label", o->before_label, "Name of the first side")
+      ->capture_default_str();
+  compare->add_option("--after-label", o->after_label, "Name of the second side")
       ->capture_default_str();
   compare->add_option("--bootstrap", o->bootstrap, "Paired bootstrap samples")
       ->check(CLI::Range(0, 1000000))

@@ -121,10 +121,11 @@ eval_into "$WORK/test_no_kb" "${TEST[@]}" --episodes-file "$WORK/test_episodes.j
   --kb-use none --label "no knowledge base"
 
 step "paired comparisons"
-"$COGDDN" report compare "$WORK/test_0" "$WORK/test_$ROUNDS" --labels "before,after $ROUNDS rounds" \
-  -o "$WORK/compare_rounds" > /dev/null
+"$COGDDN" report compare "$WORK/test_0" "$WORK/test_$ROUNDS" --before-label before \
+  --after-label "after $ROUNDS rounds" -o "$WORK/compare_rounds" > /dev/null
 "$COGDDN" report compare "$WORK/test_no_kb" "$WORK/test_$ROUNDS" \
-  --labels "no knowledge base,after $ROUNDS rounds" -o "$WORK/compare_no_kb" > /dev/null
+  --before-label "no knowledge base" --after-label "after $ROUNDS rounds" \
+  -o "$WORK/compare_no_kb" > /dev/null
 [ -n "${DEV:-}" ] && { cat "$WORK/compare_rounds/compare.md"; exit 0; }
 
 step "results/ and the README"

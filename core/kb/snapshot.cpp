@@ -94,6 +94,8 @@ struct KbSnapshot::Frozen {
   mutable std::string fingerprint;
   mutable std::once_flag stops_once;
   mutable StopCalibration stops;
+  mutable std::once_flag context_once;
+  mutable ContextPrior context;
 };
 
 KbSnapshot::KbSnapshot() : KbSnapshot(RetrievalIndex{}) {}
@@ -123,6 +125,12 @@ const StopCalibration& KbSnapshot::stops() const {
   std::call_once(frozen_->stops_once,
                  [this] { frozen_->stops = StopCalibration(frozen_->index.entries()); });
   return frozen_->stops;
+}
+
+const ContextPrior& KbSnapshot::context() const {
+  std::call_once(frozen_->context_once,
+                 [this] { frozen_->context = ContextPrior(frozen_->index.entries()); });
+  return frozen_->context;
 }
 
 std::string KbSnapshot::fingerprint() const {

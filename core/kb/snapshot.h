@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/kb/context_prior.h"
 #include "core/kb/kb_result.h"
 #include "core/kb/retrieval.h"
 #include "core/kb/stop_calibration.h"
@@ -39,6 +40,8 @@ class KbSnapshot {
   std::string fingerprint() const;
   // The stop entries, for calibrated stopping. Computed on first use.
   const StopCalibration& stops() const;
+  // What was in view where categories were found, for the exploration prior. On first use.
+  const ContextPrior& context() const;
 
  private:
   explicit KbSnapshot(RetrievalIndex index);
@@ -64,6 +67,7 @@ class EpisodeKb {
   const KbSnapshot& snapshot() const { return snapshot_; }
   // The snapshot's stop entries (an episode writes its own only when it ends).
   const StopCalibration& stops() const { return snapshot_.stops(); }
+  const ContextPrior& context() const { return snapshot_.context(); }
   // Reads the shared part from a newer snapshot (a live store moved on); own entries stay.
   void set_snapshot(KbSnapshot snapshot) { snapshot_ = std::move(snapshot); }
 

@@ -173,7 +173,8 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     if (target)
       stop_ = StopMoment{make_situation(KbProcess::Exploit, fs, obs.pose, target, obstacle_flag_,
                                         perception_input_),
-                         d.thought.selected_box, target->score, obs.step};
+                         d.thought.selected_box, target->score, obs.step,
+                         context_categories(dets, target->category)};
   }
   rec.queue.assign(correction_.empty() ? plan_.begin() : correction_.begin(),
                    correction_.empty() ? plan_.end() : correction_.end());
@@ -341,7 +342,19 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
   const Situation s = make_situation(KbProcess::Explore, view.free_space, view.obs.pose,
                                      std::nullopt, obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Explore, s, rec);
-  ExploreInput in{demand_, view, memory_, obstacle_flag_, map(), examples, candidates};
+  // The exploration prior: a landmark in view where what is wanted was found before.
+  std::optional<LandmarkEvidence> landmark;
+  if (spec_.kb_use != KbUse::None && spec_.exploration_prior) {
+    std::vector<std::string> visible;
+    for (const Detection& det : view.detections) visible.push_back(det.category);
+    const size_t shown = std::min<size_t>(candidates.size(), 4);
+    landmark = kb_->context().best(perception_input_,
+                                   {candidates.begin(), candidates.begin() + long(shown)}, visible);
+    if (landmark)
+      for (int64_t id : landmark->entries) rec.kb_consulted.push_back(id);
+  }
+  ExploreInput in{demand_, view,     memory_,    obstacle_flag_,
+                  map(),   examples, candidates, landmark ? &*landmark : nullptr};
   d.thought = reasoner_->explore(in);
   rec.process = StepProcess::Explore;
   plan_.assign(d.thought.decision.begin(), d.thought.decision.end());
@@ -398,6 +411,12 @@ void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Dec
     d.thought.decision = {Action::MoveAhead};
     d.thought.selected_box.reset();
     d.action = Action::MoveAhead;
+    return;
+  }
+  // Looking on throws the target away: only for a detection that failed often enough.
+  if (ev.failed < spec_.stop_reject_failures) {
+    d.thought.reasoning += " Stopping succeeded in only " + past +
+                           ", but I cannot get closer and it failed too rarely to give up on it.";
     return;
   }
   if (target_) rejected_tracks_.insert(target_->instance_id);
@@ -464,6 +483,7 @@ void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
                                   category + " looks like this I get closer or look on.";
   e.tags = {kStopTag, f.succeeded ? kStopSucceededTag : kStopFailedTag,
             stop_score_tag(stop_->score), "exploit"};
+  for (const std::string& c : stop_->context) e.tags.push_back(context_tag(c));
   e.episode_id = spec_.episode_id;
   e.step = stop_->step;
   kb_->add(std::move(e));

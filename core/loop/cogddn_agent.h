@@ -42,9 +42,15 @@ struct CogDdnSpec {
   // Calibrated stopping (with --kb-use exploit or all): no Done where past stops of the same
   // category, perception, distance and score succeeded less often than this (chosen on the
   // development split, docs/knowledge_base.md) ...
-  double stop_min_success = 0.4;
+  double stop_min_success = 0.3;
   // ... but a step closer first when the target is farther than this and the way is clear.
   double stop_closer_m = 0.7;
+  // ... and the target given up (looking on) only after this many failed stops like it.
+  int stop_reject_failures = 3;
+  // The exploration prior (with --kb-use exploit or all): head for a landmark in view where
+  // the categories looked for were found before. Off by default: on the development split
+  // it cost SPL (docs/knowledge_base.md).
+  bool exploration_prior = false;
   PerceptionSpec perception;
   HindranceSpec hindrance;
   // The true goal categories (--matcher oracle): separates matching from navigation errors.
@@ -91,6 +97,7 @@ class CogDdnAgent : public Agent {
     std::optional<PixelBox> box;
     double score = 1;
     int step = 0;
+    std::vector<std::string> context;  // the other categories in view
   };
   // The state a decision was made in, kept for reflection.
   struct Snapshot {

@@ -1,6 +1,7 @@
 #include "core/loop/situation_builder.h"
 
 #include <algorithm>
+#include <set>
 #include <utility>
 
 namespace cogddn::core {
@@ -26,6 +27,14 @@ Situation make_situation(KbProcess process, const FreeSpaceProfile& fs, const Po
 TargetEstimate target_from_detection(const Detection& d, double camera_height_m) {
   return {d.category, d.bearing_deg, d.distance_m, d.box3d.center.y + camera_height_m, true, d.box,
           0,          d.score};
+}
+
+std::vector<std::string> context_categories(const std::vector<Detection>& dets,
+                                            const std::string& target) {
+  std::set<std::string> out;
+  for (const Detection& d : dets)
+    if (d.category != target) out.insert(d.category);
+  return {out.begin(), out.end()};
 }
 
 }  // namespace cogddn::core

@@ -20,5 +20,9 @@ Situation make_situation(KbProcess process, const FreeSpaceProfile& free_space, 
 
 // The estimate of a detection as a target (the level-frame centre's bearing, distance, height).
 TargetEstimate target_from_detection(const Detection& d, double camera_height_m);
+// The categories of `dets` other than `target`, sorted, each once: what a Done had in view
+// besides its target (context_prior.h).
+std::vector<std::string> context_categories(const std::vector<Detection>& dets,
+                                            const std::string& target);
 
 }  // namespace cogddn::core

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/env/frame.h"
+#include "core/kb/context_prior.h"
 #include "core/kb/entry.h"
 #include "core/kb/retrieval.h"
 #include "core/loop/short_term_memory.h"
@@ -70,6 +71,8 @@ struct ExploreInput {
   const ExplorationMap* map = nullptr;   // only with --memory map
   const std::vector<KbMatch>& examples;  // retrieved experiences (--kb-use all), nearest first
   const std::vector<std::string>& candidates;  // T: what to look for
+  // The exploration prior's suggestion: a landmark in view where T was found before.
+  const LandmarkEvidence* landmark = nullptr;
 };
 
 struct ExploitInput {

@@ -46,6 +46,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.reflection = config.reflection;
   spec.exploit_single_action = config.exploit_single_action;
   spec.stop_min_success = config.stop_min_success;
+  spec.exploration_prior = config.exploration_prior;
   spec.perception = config.perception;
   if (config.oracle_matcher) spec.oracle_categories = ctx.goal_categories;
   spec.frame_path_prefix = ctx.frame_path_prefix;

@@ -205,6 +205,9 @@ void Session::finish_if_over() {
     }
   }
   if (ended) {
+    // The analytic process learns how a Done went (stop entries) when the run can score it.
+    if (oracle_ && progress_.called_done)
+      agent_->observe_outcome({true, status().score.navigation_success});
     hand_over_experiences();
     notify({SessionEvent::Kind::EpisodeEnded, 0});
   }

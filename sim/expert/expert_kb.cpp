@@ -7,6 +7,8 @@
 
 #include "core/common/clock.h"
 #include "core/common/rng.h"
+#include "core/kb/context_prior.h"
+#include "core/kb/stop_calibration.h"
 #include "core/loop/situation_builder.h"
 #include "core/match/instruction_set.h"
 #include "core/perception/perception.h"
@@ -152,6 +154,16 @@ core::Result<ExpertKbReport> build_expert_kb(const ExpertKbSpec& spec, RunFactor
         e.decision = {a};
         if (a == core::Action::Done) e.done_box = target->box;
         e.tags = {"expert", target->category};
+        if (a == core::Action::Done) {
+          // The expert's stop succeeds by construction: evidence for calibrated stopping and,
+          // with what else was in view, for the exploration prior.
+          for (const std::string& tag :
+               {std::string(core::kStopTag), std::string(core::kStopSucceededTag),
+                core::stop_score_tag(target->score)})
+            e.tags.push_back(tag);
+          for (const std::string& c : core::context_categories(dets, target->category))
+            e.tags.push_back(core::context_tag(c));
+        }
         e.episode_id = episode_id;
         e.step = int(step);
         if (!spec.frames_dir.empty()) {

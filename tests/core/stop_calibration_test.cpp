@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/kb/store.h"
@@ -81,33 +82,38 @@ std::vector<StepRecord> drive_to_done(Agent& agent, Environment& env) {
   return out;
 }
 
-// One episode toward a mug; its Done's outcome is reported as `succeeded`; the stop entry
-// goes into a fresh store, and a fresh agent meets the pose of that Done again.
+// `episodes` identical episodes toward a mug, each Done's outcome reported as `succeeded`;
+// their stop entries go into a fresh store, and a fresh agent meets the pose of that Done
+// again.
 struct Replayed {
   StepRecord first_done;
   StepRecord again;
-  int64_t entry_id = 0;
+  std::vector<int64_t> entry_ids;
 };
-Replayed stop_then_meet_again(bool succeeded) {
+Replayed stop_then_meet_again(bool succeeded, int episodes) {
   namespace fs = std::filesystem;
   SyntheticScene scene;
   scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.3, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
-  FakeEnvironment env(scene);
-  env.reset({{0, 0}, 0, 0});
-  CogDdnAgent agent = mug_agent({});
-  agent.reset("I want a hot drink", 1);
   Replayed out;
-  const auto records = drive_to_done(agent, env);
-  EXPECT_FALSE(records.empty());
-  if (records.empty()) return out;
-  out.first_done = records.back();
-  EXPECT_EQ(out.first_done.action, Action::Done);
-  agent.observe_outcome({true, succeeded});
-  const std::vector<KbEntry> written = agent.take_experiences();
-  EXPECT_EQ(written.size(), 1u);
-  if (written.size() != 1) return out;
-  EXPECT_EQ(stop_outcome_of(written[0]), succeeded);
-  EXPECT_EQ(written[0].situation.target_categories, std::vector<std::string>{"Mug"});
+  std::vector<KbEntry> written;
+  for (int i = 0; i < episodes; ++i) {
+    FakeEnvironment env(scene);
+    env.reset({{0, 0}, 0, 0});
+    CogDdnAgent agent = mug_agent({});
+    agent.reset("I want a hot drink", 1);
+    const auto records = drive_to_done(agent, env);
+    EXPECT_FALSE(records.empty());
+    if (records.empty()) return out;
+    out.first_done = records.back();
+    EXPECT_EQ(out.first_done.action, Action::Done);
+    agent.observe_outcome({true, succeeded});
+    const std::vector<KbEntry> entries = agent.take_experiences();
+    EXPECT_EQ(entries.size(), 1u);
+    if (entries.size() != 1) return out;
+    EXPECT_EQ(stop_outcome_of(entries[0]), succeeded);
+    EXPECT_EQ(entries[0].situation.target_categories, std::vector<std::string>{"Mug"});
+    written.push_back(entries[0]);
+  }
 
   const fs::path dir = fs::temp_directory_path() / ("cogddn_stop_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -116,7 +122,7 @@ Replayed stop_then_meet_again(bool succeeded) {
   EXPECT_TRUE(store.ok());
   auto ids = (*store)->insert_batch(written);
   EXPECT_TRUE(ids.ok());
-  out.entry_id = ids->front();
+  out.entry_ids = *ids;
   auto snapshot = KbSnapshot::load(**store);
   EXPECT_TRUE(snapshot.ok());
   CogDdnAgent wiser = mug_agent(*snapshot);
@@ -128,19 +134,34 @@ Replayed stop_then_meet_again(bool succeeded) {
   return out;
 }
 
-TEST(CalibratedStopping, AFailedStopChangesTheDecisionInTheSameSituation) {
-  const Replayed r = stop_then_meet_again(false);
+TEST(CalibratedStopping, FailedStopsChangeTheDecisionInTheSameSituation) {
+  // Three failed stops at the mug seen like this: the agent no longer trusts it (the Done was
+  // already as close as a step allows) and looks on, saying which entries taught it so.
+  const Replayed r = stop_then_meet_again(false, 3);
   ASSERT_TRUE(r.again.action);
   EXPECT_NE(*r.again.action, Action::Done) << r.again.thought.reasoning;
-  ASSERT_FALSE(r.again.kb_consulted.empty());
-  EXPECT_EQ(r.again.kb_consulted.front(), r.entry_id);
+  EXPECT_EQ(r.again.process, StepProcess::Explore);
+  ASSERT_EQ(r.entry_ids.size(), 3u);
   const std::string& why = r.again.thought.reasoning;
-  EXPECT_NE(why.find("#" + std::to_string(r.entry_id)), std::string::npos) << why;
-  EXPECT_NE(why.find("0 of 1 past stops at a Mug"), std::string::npos) << why;
+  for (int64_t id : r.entry_ids) {
+    EXPECT_NE(std::find(r.again.kb_consulted.begin(), r.again.kb_consulted.end(), id),
+              r.again.kb_consulted.end());
+    EXPECT_NE(why.find("#" + std::to_string(id)), std::string::npos) << why;
+  }
+  EXPECT_NE(why.find("0 of 3 past stops at a Mug"), std::string::npos) << why;
+  EXPECT_NE(why.find("not to be trusted"), std::string::npos) << why;
+}
+
+TEST(CalibratedStopping, TwoFailedStopsAreNotEnoughToGiveUpOnATarget) {
+  const Replayed r = stop_then_meet_again(false, 2);
+  ASSERT_TRUE(r.again.action);
+  EXPECT_EQ(*r.again.action, Action::Done);
+  EXPECT_NE(r.again.thought.reasoning.find("failed too rarely to give up on it"), std::string::npos)
+      << r.again.thought.reasoning;
 }
 
 TEST(CalibratedStopping, ASucceededStopKeepsTheDoneAndSaysSo) {
-  const Replayed r = stop_then_meet_again(true);
+  const Replayed r = stop_then_meet_again(true, 1);
   ASSERT_TRUE(r.again.action);
   EXPECT_EQ(*r.again.action, Action::Done);
   EXPECT_NE(r.again.thought.reasoning.find("Stopping succeeded in 1 of 1 past stops at a Mug"),

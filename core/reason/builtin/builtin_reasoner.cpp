@@ -94,7 +94,8 @@ Thought BuiltinReasoner::explore(const ExploreInput& in) {
     ExploreContext ctx{in.view.free_space, in.view.detections,
                        in.view.obs.pose,   in.memory,
                        in.obstacle_flag,   in.map,
-                       in.candidates,      *table_};
+                       in.candidates,      *table_,
+                       in.landmark};
     t = explore_plan(ctx, spec_.explore);
   }
   t.exchanges.push_back(builtin_exchange(

@@ -87,6 +87,32 @@ bool approach_likely_holder(const ExploreContext& ctx, const ExploreParams& p,
   return true;
 }
 
+// Step 2a: a landmark in view that past finds of what is wanted had in view (the learned
+// exploration prior) is worth a closer look.
+bool approach_landmark(const ExploreContext& ctx, const ExploreParams& p, const std::string& why,
+                       Thought& t) {
+  if (!ctx.landmark || ctx.obstacle_flag) return false;
+  const LandmarkEvidence& ev = *ctx.landmark;
+  const Detection* near = nullptr;
+  for (const Detection& d : ctx.detections)
+    if (d.category == ev.landmark && d.distance_m > 1.3 && d.distance_m < p.receptacle_range_m &&
+        (!near || d.distance_m < near->distance_m))
+      near = &d;
+  if (!near) return false;
+  const auto turn = turn_towards(near->bearing_deg, p.rotate_step_deg);
+  t.decision.insert(t.decision.end(), turn.begin(), turn.end());
+  append(t.decision, Action::MoveAhead,
+         std::clamp(int((near->distance_m - 1.2) / p.move_step_m), 1, p.max_moves));
+  std::string ids;
+  for (size_t i = 0; i < ev.entries.size(); ++i)
+    ids += (i ? ", #" : "#") + std::to_string(ev.entries[i]);
+  t.reasoning = why + "In past experiences a " + ev.goal + " was found with a " + ev.landmark +
+                " in view (" + std::to_string(ev.together) + " of " +
+                std::to_string(ev.goal_finds) + " finds: " + ids + "), and a " + ev.landmark +
+                " is " + describe_bearing(near->bearing_deg) + ", so I go closer to look there.";
+  return true;
+}
+
 // Large frontiers near the agent first; those beside visited floor count for less.
 const ExplorationMap::Frontier* most_promising_frontier(
     const ExplorationMap& map, const std::vector<ExplorationMap::Frontier>& frontiers,
@@ -203,6 +229,7 @@ Thought explore_plan(const ExploreContext& ctx, const ExploreParams& p) {
   Thought t;
   const std::string why = level_camera(ctx, p, t.decision);
   t.description = describe_view(ctx);
+  if (approach_landmark(ctx, p, why, t)) return t;
   if (approach_likely_holder(ctx, p, why, t)) return t;
   if (head_for_frontier(ctx, p, why, t)) return t;
   if (scan_if_arrived(ctx, p, why, t)) return t;

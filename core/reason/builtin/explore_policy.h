@@ -1,7 +1,8 @@
 // The builtin explore role: a short plan of actions toward open or unexplored space, from
 // the depth-derived free space, the short-term memory S' and the obstacle flag X; with
 // `--memory map`, toward the frontiers of the long-term map. Receptacles that commonly hold
-// a wanted category (the category table's placement rules) draw the agent closer.
+// a wanted category (the category table's placement rules) draw the agent closer, and
+// before them a landmark the knowledge base says the wanted categories were found with.
 // Geometric, not learned.
 #pragma once
 
@@ -10,6 +11,7 @@
 
 #include "core/agent/pose.h"
 #include "core/catalog/category_table.h"
+#include "core/kb/context_prior.h"
 #include "core/loop/exploration_map.h"
 #include "core/loop/short_term_memory.h"
 #include "core/perception/detection.h"
@@ -39,6 +41,7 @@ struct ExploreContext {
   const ExplorationMap* map = nullptr;
   const std::vector<std::string>& candidates;  // T, best first
   const CategoryTable& table;
+  const LandmarkEvidence* landmark = nullptr;  // the exploration prior's suggestion
 };
 
 // A plan S (several actions) with D and R explaining it.

@@ -3,6 +3,7 @@
 // (formatted as the script formats it). Editing either by hand makes this fail.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -28,10 +29,10 @@ std::string pct(double fraction) {
   return text;
 }
 
-// The README's generated section, between its markers.
-std::string readme_section() {
+// The README's generated section `name`, between its markers.
+std::string readme_section(const std::string& name = "paper-table") {
   const std::string readme = test::read_file_text(kRoot + "/README.md");
-  const std::string begin = "<!-- paper-table:begin -->\n", end = "<!-- paper-table:end -->";
+  const std::string begin = "<!-- " + name + ":begin -->\n", end = "<!-- " + name + ":end -->";
   const size_t a = readme.find(begin), b = readme.find(end);
   if (a == std::string::npos || b == std::string::npos || b < a) return "";
   return readme.substr(a + begin.size(), b - a - begin.size());
@@ -119,6 +120,44 @@ TEST(ReadmeResults, EveryNumberIsTheCommittedSummarys) {
                            pct(real["nsr"]) + ", SPL " + pct(real["spl"]) + ", SSR " +
                            pct(real["ssr"]);
   EXPECT_NE(section.find(line), std::string::npos) << "real houses: " << line;
+}
+
+std::string signed_pct(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.1f", 100 * fraction);
+  return text;
+}
+
+// The reflection study's section is results/reflection_study/table.md, and its curve and
+// paired comparisons are the committed summary's.
+TEST(ReadmeResults, TheReflectionStudyIsTheCommittedOne) {
+  const std::string section = readme_section("reflection-study");
+  ASSERT_FALSE(section.empty()) << "README.md lacks the reflection-study section";
+  EXPECT_EQ(section, test::read_file_text(kRoot + "/results/reflection_study/table.md"))
+      << "run scripts/reflection_study.sh";
+  const Json s =
+      Json::parse(test::read_file_text(kRoot + "/results/reflection_study/summary.json"));
+  for (const Json& p : s["curve"]) {
+    const std::vector<std::string> cells =
+        line_cells(section, std::to_string(p["round"].get<int>()));
+    ASSERT_EQ(cells.size(), 7u) << "round " << p["round"];
+    EXPECT_EQ(cells[1], std::to_string(p["test"]["kb_entries"].get<long>()));
+    EXPECT_EQ(cells[4], pct(p["test"]["nsr"]));
+    EXPECT_EQ(cells[5], pct(p["test"]["spl"]));
+    EXPECT_EQ(cells[6], pct(p["test"]["ssr"]));
+  }
+  for (const char* key : {"after_vs_before", "after_vs_no_kb"}) {
+    const Json& c = s[key];
+    for (const char* metric : {"SPL", "NSR"}) {
+      std::string lower = metric;
+      for (char& ch : lower) ch = char(std::tolower(ch));
+      const Json& r = c[lower];
+      const std::string want = "| " + std::string(metric) + " | " + pct(r["before"]) + " | " +
+                               pct(r["after"]) + " | " + signed_pct(r["diff"]) + " [" +
+                               signed_pct(r["ci"][0]) + ", " + signed_pct(r["ci"][1]) + "] |";
+      EXPECT_NE(section.find(want), std::string::npos) << key << ": " << want;
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/kb/context_prior.h"
+#include "core/kb/kb_reader.h"
+#include "core/kb/retrieval.h"
 #include "core/kb/store.h"
 #include "core/loop/cogddn_agent.h"
 #include "core/reason/builtin/builtin_reasoner.h"
@@ -59,7 +62,7 @@ using test::FakeEnvironment;
 using test::SceneBox;
 using test::SyntheticScene;
 
-CogDdnAgent mug_agent(KbSnapshot kb) {
+CogDdnAgent mug_agent(KbReader kb) {
   auto m = shared_matcher("");
   EXPECT_TRUE(m.ok());
   CogDdnSpec spec;
@@ -89,6 +92,7 @@ struct Replayed {
   StepRecord first_done;
   StepRecord again;
   std::vector<int64_t> entry_ids;
+  std::vector<KbEntry> written;
 };
 Replayed stop_then_meet_again(bool succeeded, int episodes) {
   namespace fs = std::filesystem;
@@ -123,6 +127,7 @@ Replayed stop_then_meet_again(bool succeeded, int episodes) {
   auto ids = (*store)->insert_batch(written);
   EXPECT_TRUE(ids.ok());
   out.entry_ids = *ids;
+  out.written = written;
   auto snapshot = KbSnapshot::load(**store);
   EXPECT_TRUE(snapshot.ok());
   CogDdnAgent wiser = mug_agent(*snapshot);
@@ -152,6 +157,36 @@ TEST(CalibratedStopping, FailedStopsChangeTheDecisionInTheSameSituation) {
   EXPECT_NE(why.find("not to be trusted"), std::string::npos) << why;
 }
 
+TEST(CalibratedStopping, AnInteractiveRunSeesStopEntriesAddedWhileItRuns) {
+  // The live store (the studios, POST /v1/runs): entries a person adds in a KB editor after
+  // the run started decide its next Done.
+  namespace fs = std::filesystem;
+  const Replayed taught = stop_then_meet_again(false, 3);
+  ASSERT_EQ(taught.written.size(), 3u);
+  const fs::path dir = fs::temp_directory_path() / ("cogddn_live_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto store = KbStore::open((dir / "kb.sqlite").string());
+  ASSERT_TRUE(store.ok());
+  auto retriever = KbRetriever::open(**store);
+  ASSERT_TRUE(retriever.ok());
+  CogDdnAgent agent =
+      mug_agent(KbReader::live(std::shared_ptr<KbRetriever>(std::move(*retriever))));
+  agent.reset("I want a hot drink", 1);
+  SyntheticScene scene;
+  scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.3, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
+  FakeEnvironment env(scene);
+  env.reset(taught.first_done.pose);
+  EXPECT_EQ(agent.decide(env.observe()).action, Action::Done) << "nothing learned yet";
+  ASSERT_TRUE((*store)->insert_batch(taught.written).ok());
+  const StepRecord after = agent.decide(env.observe());
+  ASSERT_TRUE(after.action);
+  EXPECT_NE(*after.action, Action::Done) << after.thought.reasoning;
+  EXPECT_NE(after.thought.reasoning.find("0 of 3 past stops at a Mug"), std::string::npos)
+      << after.thought.reasoning;
+  fs::remove_all(dir);
+}
+
 TEST(CalibratedStopping, TwoFailedStopsAreNotEnoughToGiveUpOnATarget) {
   const Replayed r = stop_then_meet_again(false, 2);
   ASSERT_TRUE(r.again.action);
@@ -167,6 +202,85 @@ TEST(CalibratedStopping, ASucceededStopKeepsTheDoneAndSaysSo) {
   EXPECT_NE(r.again.thought.reasoning.find("Stopping succeeded in 1 of 1 past stops at a Mug"),
             std::string::npos)
       << r.again.thought.reasoning;
+}
+
+TEST(ContextPrior, LiftsLandmarksSeenWhereAGoalWasFound) {
+  ContextPrior prior;
+  auto find = [&](int64_t id, const std::string& goal, std::vector<std::string> context) {
+    KbEntry e = stop_entry(id, goal, 1.0, 0.8, true);
+    for (const std::string& c : context) e.tags.push_back(context_tag(c));
+    prior.add(e);
+  };
+  find(1, "Mug", {"CoffeeMachine", "Chair"});
+  find(2, "Mug", {"CoffeeMachine"});
+  find(3, "Pillow", {"Bed", "Chair"});
+  find(4, "Pillow", {"Bed", "Chair"});
+  KbEntry failed = stop_entry(5, "Mug", 1.0, 0.8, false);  // failures teach no context
+  failed.tags.push_back(context_tag("Toilet"));
+  prior.add(failed);
+  EXPECT_EQ(prior.finds("RGB"), 4);
+  auto ev = prior.best("RGB", {"Mug"}, {"Chair", "CoffeeMachine", "Toilet"});
+  ASSERT_TRUE(ev);
+  EXPECT_EQ(ev->landmark, "CoffeeMachine");  // Chair is in view at finds of anything
+  EXPECT_EQ(ev->together, 2);
+  EXPECT_NEAR(ev->lift, 2.0, 1e-12);  // (2/2) / (2/4)
+  EXPECT_EQ(ev->entries, (std::vector<int64_t>{1, 2}));
+  EXPECT_FALSE(prior.best("RGB", {"Mug"}, {"Chair", "Toilet"}));
+  EXPECT_FALSE(prior.best("RGB-D", {"Mug"}, {"CoffeeMachine"}));
+}
+
+TEST(ExplorationPrior, HeadsForALandmarkWhereTheGoalWasFoundAndSaysWhy) {
+  // A table 3 m ahead on the right, nothing else: the prior says mugs were found with it.
+  SyntheticScene scene;
+  scene.boxes.push_back(
+      {8, InstanceKind::Object, "DiningTable", {1.5, 0.35, 3.0}, {1.2, 0.7, 0.8}, 0});
+  std::vector<KbEntry> finds;
+  for (int i = 0; i < 3; ++i) {
+    KbEntry e = stop_entry(0, "Mug", 1.0, 0.9, true, "RGB-D + exact ids");
+    e.tags.push_back(context_tag("DiningTable"));
+    finds.push_back(e);
+  }
+  for (int i = 0; i < 3; ++i) {  // finds without a table: the table's lift is (3/3) / (3/6)
+    KbEntry elsewhere = stop_entry(0, "Pillow", 1.0, 0.9, true, "RGB-D + exact ids");
+    elsewhere.tags.push_back(context_tag("Bed"));
+    finds.push_back(elsewhere);
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("cogddn_prior_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto store = KbStore::open((dir / "kb.sqlite").string());
+  ASSERT_TRUE(store.ok());
+  auto ids = (*store)->insert_batch(finds);
+  ASSERT_TRUE(ids.ok());
+  auto snapshot = KbSnapshot::load(**store);
+  ASSERT_TRUE(snapshot.ok());
+  auto plan_with = [&](bool prior) {
+    auto m = shared_matcher("");
+    EXPECT_TRUE(m.ok());
+    CogDdnSpec spec;
+    spec.perception.mode = PerceptionSpec::Mode::Oracle;
+    spec.oracle_categories = std::vector<std::string>{"Mug"};
+    spec.exploration_prior = prior;
+    CogDdnAgent agent(spec, std::make_shared<BuiltinReasoner>(*m), *snapshot);
+    agent.reset("I want a hot drink", 1);
+    FakeEnvironment env(scene);
+    env.reset({{0, 0}, 0, 30});
+    return agent.decide(env.observe());
+  };
+  const StepRecord with = plan_with(true);
+  EXPECT_EQ(with.process, StepProcess::Explore);
+  EXPECT_NE(with.thought.reasoning.find("a Mug was found with a DiningTable in view (3 of 3 finds"),
+            std::string::npos)
+      << with.thought.reasoning;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NE(std::find(with.kb_consulted.begin(), with.kb_consulted.end(), (*ids)[size_t(i)]),
+              with.kb_consulted.end());
+  ASSERT_FALSE(with.thought.decision.empty());
+  EXPECT_EQ(with.thought.decision.front(), Action::RotateRight) << "the table is on the right";
+  const StepRecord without = plan_with(false);
+  EXPECT_EQ(without.thought.reasoning.find("past experiences"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace

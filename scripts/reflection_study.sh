@@ -55,6 +55,8 @@ if [ -n "${DEV:-}" ]; then
 else
   TEST=(--cells unseen-unseen --unseen-instructions "$DDN/instruction_val_check.json")
 fi
+# One demand matcher for every evaluation: trained on the training instructions.
+MATCHER=(--train-instructions "$WORK/instructions_train.json")
 mkdir -p "$WORK" "$RESULTS"
 started=$(date +%s)
 step() { printf '\n== %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
@@ -68,7 +70,8 @@ eval_into() {
   fi
   local again=()
   [ ${#resume[@]} -gt 0 ] && [ -f "$out/eval.json" ] && again=(--resume)
-  "$COGDDN" eval "$@" "${AGENT[@]}" --jobs "$JOBS" --quiet "${again[@]}" --out "$out"
+  "$COGDDN" eval "$@" "${AGENT[@]}" "${MATCHER[@]}" --jobs "$JOBS" --quiet "${again[@]}" \
+    --out "$out"
 }
 
 step "instruction splits: every fifth of DDN's sorted train instructions is the development split"

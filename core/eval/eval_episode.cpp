@@ -118,10 +118,11 @@ Json episode_result_to_json(const EpisodeResult& r) {
             {"modality", r.modality},
             {"memory", r.memory_mode},
             {"episode", eval_episode_to_json(e)}};
-  if (r.called_done)
-    j["done"] = {{"category", r.done_category},
-                 {"estimated_m", r.done_estimated_m},
-                 {"score", r.done_score}};
+  // Every line has the same keys: "done" is null when the episode did not end with Done.
+  j["done"] = r.called_done ? Json{{"category", r.done_category},
+                                   {"estimated_m", r.done_estimated_m},
+                                   {"score", r.done_score}}
+                            : Json(nullptr);
   if (!r.usage.empty()) j["usage"] = usage_to_json(r.usage);
   return j;
 }
@@ -145,7 +146,7 @@ Result<EpisodeResult> episode_result_from_json(const JsonView& j) {
     // Files written before causes were recorded lack the next three.
     if (auto v = j.get("cause")) r.cause = v->str();
     if (auto v = j.get("goal_seen_step")) r.goal_seen_step = int(v->number_in(-1, 1e6));
-    if (auto v = j.get("done")) {
+    if (auto v = j.get("done"); v && !v->is_null()) {
       r.done_category = (*v)["category"].str();
       r.done_estimated_m = (*v)["estimated_m"].number();
       r.done_score = (*v)["score"].number_in(0, 1);

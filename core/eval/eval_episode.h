@@ -70,7 +70,7 @@ struct EpisodeResult {
 
 // One results.jsonl line: {"index", "id", "cell", "round", "outcome": "success"|"failure",
 // "steps", "path_length_m", "shortest_length_m", "nsr", "ssr", "spl", "failure", "cause",
-// "goal_seen_step", "done": {"category", "estimated_m", "score"} (with Done), ...,
+// "goal_seen_step", "done": {"category", "estimated_m", "score"} (null without Done), ...,
 // "episode": {...}, "usage": {...} only when a model was asked}.
 Json episode_result_to_json(const EpisodeResult& r);
 Result<EpisodeResult> episode_result_from_json(const JsonView& j);

@@ -80,7 +80,7 @@ def markdown(s):
           f"{curve[1]['train']['episodes']} fresh episodes in the training houses (gen:0-149) with "
           f"four fifths of DDN's train instructions and keeps what the analytic process wrote; "
           f"after each round the same {n} {test_cell} episodes (unseen houses, DDN's val "
-          f"instructions; the episode file's SHA-256 `{s['episodes_sha256'][:16]}...` was committed "
+          f"instructions; the SHA-256 of their list, `{s['episodes_sha256'][:16]}...`, was committed "
           f"before they were run) are evaluated with the base as it then is. Rules and "
           f"thresholds were chosen on the development split (gen:150-199, the other fifth of the "
           f"train instructions).", "",

@@ -1,5 +1,6 @@
 #include "core/loop/episode_stepper.h"
 
+#include <algorithm>
 #include <map>
 
 #include "core/common/clock.h"
@@ -83,6 +84,26 @@ StepResult EpisodeStepper::step(const StepChoice& choice) {
   return out;
 }
 
+std::vector<GoalPixels> goal_pixels(const Frame& frame, const std::vector<GoalObject>& goals) {
+  std::map<uint32_t, size_t> index;
+  for (size_t i = 0; i < goals.size(); ++i) index.emplace(goals[i].instance_id, i);
+  std::vector<GoalPixels> out(goals.size());
+  std::vector<PixelBox> boxes(goals.size(), PixelBox{frame.width, frame.height, 0, 0});
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const uint32_t id = frame.ids[size_t(y) * size_t(frame.width) + size_t(x)];
+      if (id == 0) continue;
+      auto it = index.find(id);
+      if (it == index.end()) continue;
+      PixelBox& b = boxes[it->second];
+      b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
+      ++out[it->second].pixels;
+    }
+  for (size_t i = 0; i < goals.size(); ++i)
+    if (out[i].pixels > 0) out[i].box = boxes[i];
+  return out;
+}
+
 EpisodeEnd measure_end(const Oracle& oracle, const EpisodeSpec& spec, const Frame* frame,
                        Vec2 position, const EpisodeProgress& progress, double shortest_length_m,
                        double success_distance_m) {
@@ -93,24 +114,15 @@ EpisodeEnd measure_end(const Oracle& oracle, const EpisodeSpec& spec, const Fram
   end.path_length_m = progress.path_length_m;
   end.shortest_length_m = shortest_length_m;
   end.success_distance_m = success_distance_m;
-  std::map<uint32_t, size_t> index;
-  for (const GoalObject& g : oracle.objects_of(spec.goal_categories)) {
-    index[g.instance_id] = end.goals.size();
+  const std::vector<GoalObject> goals = oracle.objects_of(spec.goal_categories);
+  for (const GoalObject& g : goals)
     end.goals.push_back({g.object_id, g.center.xz(), 0, {0, 0, 0, 0}});
-  }
   if (!frame) return end;
-  std::vector<PixelBox> boxes(end.goals.size(), PixelBox{frame->width, frame->height, 0, 0});
-  for (int y = 0; y < frame->height; ++y)
-    for (int x = 0; x < frame->width; ++x) {
-      auto it = index.find(frame->ids[size_t(y) * frame->width + x]);
-      if (it == index.end()) continue;
-      GoalInView& g = end.goals[it->second];
-      PixelBox& b = boxes[it->second];
-      b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
-      g.pixels++;
-    }
-  for (size_t i = 0; i < end.goals.size(); ++i)
-    if (end.goals[i].pixels > 0) end.goals[i].box = boxes[i];
+  const std::vector<GoalPixels> seen = goal_pixels(*frame, goals);
+  for (size_t i = 0; i < goals.size(); ++i) {
+    end.goals[i].pixels = seen[i].pixels;
+    end.goals[i].box = seen[i].box;
+  }
   return end;
 }
 

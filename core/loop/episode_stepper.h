@@ -77,6 +77,14 @@ class EpisodeStepper {
   EpisodeProgress progress_;
 };
 
+// A goal object's pixels in a frame and their tight box ({0, 0, 0, 0} when it has none).
+struct GoalPixels {
+  long pixels = 0;
+  PixelBox box{0, 0, 0, 0};
+};
+// Every goal's pixels in `frame`, in one pass over its id buffer (goals in order).
+std::vector<GoalPixels> goal_pixels(const Frame& frame, const std::vector<GoalObject>& goals);
+
 // The metrics' view of an episode as it stands: goal objects with their pixels in `frame`.
 EpisodeEnd measure_end(const Oracle& oracle, const EpisodeSpec& spec, const Frame* frame,
                        Vec2 position, const EpisodeProgress& progress, double shortest_length_m,

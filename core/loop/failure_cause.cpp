@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/loop/episode_stepper.h"
+
 namespace cogddn::core {
 
 namespace {
@@ -20,28 +22,15 @@ void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
   for (const GoalObject& g : goals_)
     closest_m_ = std::min(closest_m_, distance(record.pose.position, g.center.xz()));
   if (!frame || goals_.empty()) return;
-  // The goals' pixels and tight boxes in this frame, in one pass over the id buffer.
-  std::vector<long> pixels(goals_.size(), 0);
-  std::vector<PixelBox> boxes(goals_.size(), PixelBox{frame->width, frame->height, 0, 0});
-  for (int y = 0; y < frame->height; ++y)
-    for (int x = 0; x < frame->width; ++x) {
-      const uint32_t id = frame->ids[size_t(y) * size_t(frame->width) + size_t(x)];
-      if (id == 0) continue;
-      for (size_t i = 0; i < goals_.size(); ++i)
-        if (goals_[i].instance_id == id) {
-          PixelBox& b = boxes[i];
-          b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
-          ++pixels[i];
-          break;
-        }
-    }
+  const std::vector<GoalPixels> in_view = goal_pixels(*frame, goals_);
   bool seen = false, detected = false, targeted = false;
   for (size_t i = 0; i < goals_.size(); ++i) {
-    if (pixels[i] < kGoalSeenPixels) continue;
+    if (in_view[i].pixels < kGoalSeenPixels) continue;
     seen = true;
     for (size_t d = 0; d < record.detections.size(); ++d) {
       const Detection& det = record.detections[d];
-      if (det.category != goals_[i].category || iou(det.box, boxes[i]) < kSameObjectIou) continue;
+      if (det.category != goals_[i].category || iou(det.box, in_view[i].box) < kSameObjectIou)
+        continue;
       detected = true;
       for (const Match& m : record.matched) targeted = targeted || m.detection == d;
     }
@@ -49,7 +38,8 @@ void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
   if (record.action == Action::Done && record.selected_box)
     for (size_t i = 0; i < goals_.size(); ++i)
       done_on_goal_ =
-          done_on_goal_ || (pixels[i] > 0 && iou(*record.selected_box, boxes[i]) >= kSameObjectIou);
+          done_on_goal_ ||
+          (in_view[i].pixels > 0 && iou(*record.selected_box, in_view[i].box) >= kSameObjectIou);
   if (seen && first_seen_ < 0) first_seen_ = record.step;
   if (detected && first_detected_ < 0) first_detected_ = record.step;
   if (targeted && first_targeted_ < 0) first_targeted_ = record.step;

@@ -93,14 +93,17 @@ void write_figures(const EvalOptions& o, const core::InstructionSet& train,
     j["cv_folds"] = o.cv_folds;
   else
     j["test"] = test.source(), j["test_instructions"] = test.size();
-  for (const auto& [name, c] : rows)
-    j["methods"].push_back({{"method", name},
-                            {"top1", c.top1()},
-                            {"recall_at_3", c.recall_at_3()},
-                            {"refusal_precision", c.refusal_precision()},
-                            {"refusal_recall", c.refusal_recall()},
-                            {"matched_right", c.matched_right()},
-                            {"threshold", c.threshold()}});
+  for (const auto& [name, c] : rows) {
+    nlohmann::json m = {{"method", name},
+                        {"top1", c.top1()},
+                        {"recall_at_3", c.recall_at_3()},
+                        {"refusal_precision", c.refusal_precision()},
+                        {"refusal_recall", c.refusal_recall()},
+                        {"matched_right", c.matched_right()},
+                        {"threshold", c.threshold()}};
+    if (c.outside > 0) m["outside"] = c.outside, m["outside_refused"] = c.outside_refused;
+    j["methods"].push_back(std::move(m));
+  }
   std::ofstream out(o.json);
   out << j.dump(1) << "\n";
   if (!out) throw CommandError{"match eval: cannot write --json " + o.json};
@@ -179,6 +182,10 @@ void run_eval(const EvalOptions& o) {
   std::printf("%-26s %6s %9s %10s %10s %14s %10s\n", "method", "top-1", "recall@3", "refusal-P",
               "refusal-R", "matched-right", "threshold");
   for (const auto& [name, counts] : rows) print_row(name, counts);
+  for (const auto& [name, counts] : rows)
+    if (counts.outside > 0)
+      std::printf("%s: %zu of %zu outside demands (nothing in a house satisfies them) refused\n",
+                  name, counts.outside_refused, counts.outside);
   if (!o.json.empty()) write_figures(o, train, test, rows);
   if (!o.misses.empty()) write_misses(o.misses, train, test, table, options);
 }

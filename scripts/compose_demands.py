@@ -6,7 +6,9 @@ assets/demand_sources/ holds what the team wrote:
   groups.json   needs: the categories that satisfy each, and phrases of five kinds
                 (function, place, activity, state: fragments; sentences: whole ones);
   names.json    what people call each category when they ask for it by name;
-  frames.json   the sentence frames each fragment kind goes into, per part.
+  frames.json   the sentence frames each fragment kind goes into, per part;
+  outside.json  demands nothing in a house satisfies (one in five to the unseen part, by a
+                hash of the text): the matcher calibrates refusal on them.
 Inside every group and kind, a quarter of the phrases (by a hash of their text) goes to the
 unseen part, and the unseen part uses its own frames: so unseen demands differ from seen ones
 in their words, not by copying. Deterministic; --check exits 1 when the committed file
@@ -73,15 +75,20 @@ def compose():
                 add(parts[part], sentence(frame, name), [category])
     for text in [t for t in parts["unseen"] if t in parts["seen"]]:
         del parts["unseen"][text]
+    outside = {"seen": [], "unseen": []}
+    for text in sorted(json.loads((SOURCES / "outside.json").read_text())["demands"]):
+        outside["unseen" if digest(text) % 5 == 0 else "seen"].append(text)
     return {
         "version": 1,
         "about": "CogDDN Studio's own demand set: what a person might say at home, each with the "
         "object categories (assets/categories.json) that satisfy it. Written by the project "
         "team (assets/demand_sources/) and composed by scripts/compose_demands.py; no "
         "instruction is a near copy of a DDN instruction (tests/core/demands_asset_test.cpp). "
-        "'seen' is the default training data of the demand matcher; 'unseen' is held out.",
+        "'seen' is the default training data of the demand matcher; 'unseen' is held out. "
+        "'outside' lists demands nothing in a house satisfies, split the same way.",
         "seen": parts["seen"],
         "unseen": parts["unseen"],
+        "outside": outside,
     }
 
 
@@ -96,7 +103,8 @@ def main():
         return
     OUT.write_text(text)
     d = json.loads(text)
-    print(f"{OUT}: seen {len(d['seen'])}, unseen {len(d['unseen'])}")
+    print(f"{OUT}: seen {len(d['seen'])}, unseen {len(d['unseen'])}, outside "
+          f"{len(d['outside']['seen'])} + {len(d['outside']['unseen'])}")
 
 
 if __name__ == "__main__":

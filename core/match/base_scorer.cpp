@@ -100,6 +100,12 @@ void BaseScorer::load(BinaryReader& r, const WordNet* wordnet) {
   classes_ = r.pod<int>();
 }
 
+CategoryEvidence BaseScorer::evidence(const TermBag& terms) const {
+  CategoryEvidence e = evidence(vectorize(terms));
+  e.unknown = featurizer_.unknown_share(terms);
+  return e;
+}
+
 CategoryEvidence BaseScorer::evidence(const SparseVector& demand) const {
   const size_t n = size_t(classes_);
   CategoryEvidence e;

@@ -40,6 +40,7 @@ struct CategoryEvidence {
   std::vector<double> description;     // cosine with the category's own description
   std::vector<double> attribute;       // best cosine with one of the category's affordances
   std::vector<int> attribute_index;    // which affordance that was (-1: none shares a word)
+  double unknown = 0;                  // the demand's unknown_share (features.h), all categories
 };
 
 class BaseScorer {
@@ -51,6 +52,8 @@ class BaseScorer {
 
   // Every category's evidence for a vectorised demand.
   CategoryEvidence evidence(const SparseVector& demand) const;
+  // The same from the demand's terms, with the share of its words this scorer never saw.
+  CategoryEvidence evidence(const TermBag& terms) const;
   // A demand's terms over this scorer's vocabulary.
   SparseVector vectorize(const TermBag& terms) const { return featurizer_.vectorize(terms); }
   const TextFeaturizer& featurizer() const { return featurizer_; }

@@ -19,7 +19,8 @@ std::vector<CalibrationRow> calibration_rows(const CategoryEvidence& e) {
     rows[c] = {e.linear[c],        e.linear[c] - best_linear,
                e.neighbour_max[c], e.neighbour_vote[c],
                e.description[c],   e.description[c] - best_description,
-               e.attribute[c],     e.attribute[c] - best_attribute};
+               e.attribute[c],     e.attribute[c] - best_attribute,
+               e.unknown};
   return rows;
 }
 

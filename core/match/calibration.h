@@ -1,7 +1,7 @@
 // Turns a category's evidence into the probability that the category satisfies the demand:
 // a logistic regression over a few evidence features (the classifier's score and its gap to
 // the best, the nearest-instruction scores, the description and attribute similarities and
-// their gaps to the best), fitted on
+// their gaps to the best, and the share of the demand's words no training text used), fitted on
 // held-out folds so that the probabilities are honest about instructions never trained on.
 #pragma once
 
@@ -13,7 +13,7 @@
 
 namespace cogddn::core {
 
-constexpr int kCalibrationFeatures = 8;
+constexpr int kCalibrationFeatures = 9;
 using CalibrationRow = std::array<double, kCalibrationFeatures>;
 
 // One row per category, in table order.

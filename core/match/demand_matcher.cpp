@@ -4,6 +4,7 @@
 #include "core/match/demand_matcher.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <mutex>
@@ -30,6 +31,25 @@ std::string format_score(double s) {
   std::snprintf(buf, sizeof buf, "%.2f", s);
   return buf;
 }
+
+// What the gate reads of a demand: its best calibrated score (as a logit), the share of its
+// words no training text used, and its best nearest-instruction cosine.
+CalibrationRow gate_row(const std::vector<CalibrationRow>& rows, const std::vector<double>& p) {
+  CalibrationRow g{};
+  if (rows.empty()) return g;
+  const size_t best = size_t(std::max_element(p.begin(), p.end()) - p.begin());
+  const double q = std::clamp(p[best], 1e-6, 1 - 1e-6);
+  double neighbour = 0;
+  for (const CalibrationRow& row : rows) neighbour = std::max(neighbour, row[2]);
+  g[0] = std::log(q / (1 - q));
+  g[1] = rows[best][8];
+  g[2] = neighbour;
+  return g;
+}
+
+// The share of held-out demands of the house the gate may refuse as from outside: a choice of
+// what a user may bear (one in twenty), not a value fitted to any test set.
+constexpr double kGateHouseRefusals = 0.05;
 
 bool is_answer(const Instruction& ins, std::string_view category) {
   return std::find(ins.categories.begin(), ins.categories.end(), category) != ins.categories.end();
@@ -75,6 +95,13 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
     const Exclusion ex = negation.parse(ins.text);
     data.instruction_terms.push_back(featurizer.terms(ex.categories.empty() ? ins.text : ex.rest));
   }
+  // demands nothing satisfies: never training examples, only the gate's and the threshold's
+  std::vector<TermBag> outside_terms;
+  if (opts.refusal_gate)
+    for (const std::string& text : train.outside()) {
+      const Exclusion ex = negation.parse(text);
+      outside_terms.push_back(featurizer.terms(ex.categories.empty() ? text : ex.rest));
+    }
   auto attributes = category_attributes(table, opts.extra_attributes);
   if (!attributes) return attributes.error();
   for (const Category& c : table.all()) {
@@ -103,7 +130,7 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
 
   // The fold models and the model that answers (all the data) are independent: one thread
   // each. Every fold writes only its own instructions' rows.
-  std::vector<std::vector<CalibrationRow>> heldout_rows(n);
+  std::vector<std::vector<CalibrationRow>> heldout_rows(n), outside_rows(outside_terms.size());
   std::vector<size_t> every(n);
   std::iota(every.begin(), every.end(), size_t(0));
   std::thread answering(
@@ -115,8 +142,9 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
       for (size_t i = 0; i < n; ++i) (fold_of[i] == f ? held : rows).push_back(i);
       const BaseScorer scorer = BaseScorer::train(data, rows, featurizer, opts.scorer);
       for (size_t i : held)
-        heldout_rows[i] =
-            calibration_rows(scorer.evidence(scorer.vectorize(data.instruction_terms[i])));
+        heldout_rows[i] = calibration_rows(scorer.evidence(data.instruction_terms[i]));
+      for (size_t j = size_t(f); j < outside_terms.size(); j += size_t(folds))
+        outside_rows[j] = calibration_rows(scorer.evidence(outside_terms[j]));
     });
   for (std::thread& t : fold_threads) t.join();
   answering.join();
@@ -139,6 +167,44 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
         size_t(std::max_element(heldout_p[i].begin(), heldout_p[i].end()) - heldout_p[i].begin());
     if (is_answer(train.items()[i], m.names_[best])) ++top1;
   }
+  // the gate: held-out demands of the house against the outside demands, the two weighing
+  // the same; it scales every score of a demand, so it never changes their order
+  std::vector<std::vector<double>> outside_p(outside_rows.size());
+  for (size_t j = 0; j < outside_rows.size(); ++j)
+    for (const CalibrationRow& row : outside_rows[j])
+      outside_p[j].push_back(m.calibrator_.probability(row));
+  if (!outside_rows.empty()) {
+    std::vector<CalibrationRow> gate_rows;
+    std::vector<uint8_t> gate_labels;
+    for (size_t i = 0; i < n; ++i) {
+      gate_rows.push_back(gate_row(heldout_rows[i], heldout_p[i]));
+      gate_labels.push_back(1);
+    }
+    const size_t copies = std::max<size_t>(1, n / outside_rows.size());
+    for (size_t j = 0; j < outside_rows.size(); ++j)
+      for (size_t k = 0; k < copies; ++k) {
+        gate_rows.push_back(gate_row(outside_rows[j], outside_p[j]));
+        gate_labels.push_back(0);
+      }
+    m.gate_ = Calibrator::fit(gate_rows, gate_labels);
+    m.gated_ = true;
+    std::vector<double> gate_in, gate_out;
+    for (size_t i = 0; i < n; ++i)
+      gate_in.push_back(m.gate_.probability(gate_row(heldout_rows[i], heldout_p[i])));
+    for (size_t j = 0; j < outside_rows.size(); ++j)
+      gate_out.push_back(m.gate_.probability(gate_row(outside_rows[j], outside_p[j])));
+    // Refusing a demand of the house costs a user more than matching one from outside, so
+    // the threshold lets at most kGateHouseRefusals of the held-out house demands through.
+    std::vector<double> sorted_in = gate_in;
+    std::sort(sorted_in.begin(), sorted_in.end());
+    m.gate_threshold_ = sorted_in[size_t(kGateHouseRefusals * double(sorted_in.size()))];
+    // a demand under the gate's threshold is refused (no score counts); the rest keep theirs
+    auto apply = [&](double g, std::vector<double>& p) {
+      if (g < m.gate_threshold_) std::fill(p.begin(), p.end(), 0.0);
+    };
+    for (size_t i = 0; i < n; ++i) apply(gate_in[i], heldout_p[i]);
+    for (size_t j = 0; j < outside_rows.size(); ++j) apply(gate_out[j], outside_p[j]);
+  }
   std::vector<double> negative, positive;
   const auto cases = build_refusal_cases(train.items(), train.items(), table, opts.refusal);
   for (const RefusalCase& rc : cases) {
@@ -147,11 +213,16 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
       best = std::max(best, heldout_p[rc.instruction][m.index_.at(name)]);
     (rc.should_match ? positive : negative).push_back(best);
   }
+  // an outside demand is refused when no category of the whole table reaches the threshold
+  std::vector<double> outside_best;
+  for (const std::vector<double>& p : outside_p)
+    outside_best.push_back(p.empty() ? 0 : *std::max_element(p.begin(), p.end()));
+  negative.insert(negative.end(), outside_best.begin(), outside_best.end());
   m.threshold_ = choose_threshold(negative, positive);
   size_t right_neg = 0, right_pos = 0;
   for (double s : negative) right_neg += s < m.threshold_;
   for (double s : positive) right_pos += s >= m.threshold_;
-  m.training_ = {n, folds, double(top1) / double(n),
+  m.training_ = {n, outside_rows.size(), folds, double(top1) / double(n),
                  0.5 * (double(right_neg) / double(std::max<size_t>(1, negative.size())) +
                         double(right_pos) / double(std::max<size_t>(1, positive.size())))};
 
@@ -178,11 +249,19 @@ DemandMatcher::Scored DemandMatcher::score(std::string_view demand) const {
   // a category the demand rules out by name neither scores nor lends its words
   Exclusion ex = negation_.parse(demand);
   const std::string_view text = ex.categories.empty() ? demand : std::string_view(ex.rest);
-  const SparseVector x = scorer_.vectorize(scorer_.featurizer().terms(text));
-  const CategoryEvidence evidence = scorer_.evidence(x);
+  const CategoryEvidence evidence = scorer_.evidence(scorer_.featurizer().terms(text));
   Scored s;
-  for (const CalibrationRow& row : calibration_rows(evidence))
-    s.probability.push_back(calibrator_.probability(row));
+  const std::vector<CalibrationRow> rows = calibration_rows(evidence);
+  for (const CalibrationRow& row : rows) s.probability.push_back(calibrator_.probability(row));
+  if (gated_) {
+    const double g = gate_.probability(gate_row(rows, s.probability));
+    s.in_house = g;
+    s.outside = g < gate_threshold_;
+    // refused as a demand from outside a house: the order stays, every score under threshold
+    const double best = *std::max_element(s.probability.begin(), s.probability.end());
+    if (s.outside && best >= 0.99 * threshold_)
+      for (double& p : s.probability) p *= 0.99 * threshold_ / best;
+  }
   for (int c : ex.categories) s.probability[size_t(c)] = 0;
   s.attribute = evidence.attribute_index;
   s.excluded = std::move(ex.categories);
@@ -203,6 +282,8 @@ DemandAnalysis DemandMatcher::analyze_uncached(std::string_view demand) const {
          att < 0 ? std::string() : attributes_[attributes_of_[c][size_t(att)]].text});
   }
   for (int c : scored.excluded) a.excluded.push_back(names_[size_t(c)]);
+  a.in_house = scored.in_house;
+  a.outside = scored.outside;
   if (order.empty()) return a;
 
   // P: the affordances shared by the leading candidates, weighted by their scores and by
@@ -281,6 +362,12 @@ MatchResult DemandMatcher::match(std::string_view demand,
                     (implies.empty() ? std::string("no listed affordance") : implies) +
                     ". In view, " + fits + (r.matched.size() == 1 ? " fits" : " fit") +
                     " (threshold " + format_score(threshold_) + ").";
+  } else if (r.analysis.outside) {
+    r.explanation =
+        "Nothing in a house fits: the demand reads as one from outside a house "
+        "(in-house " +
+        format_score(r.analysis.in_house) + ", under " + format_score(gate_threshold_) +
+        "); the closest category is " + wanted + ".";
   } else if (closest) {
     r.explanation = "Nothing in view fits: the closest, " + closest->category + ", scores " +
                     format_score(closest->score) + ", under the threshold " +

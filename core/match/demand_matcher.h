@@ -30,6 +30,11 @@ struct MatcherOptions {
   RefusalCaseOptions refusal;
   int max_attributes = 4;
   bool extra_attributes = true;  // assets/attributes.json beside the table's affordances
+  // With outside demands in the training set (nothing in a house satisfies them): a gate,
+  // the probability that a demand is one of the house at all, trained on held-out demands of
+  // the house against them; a demand under its threshold (the gate's value of the lowest 5 %
+  // of those held-out demands) is refused: its scores are capped under the matching threshold.
+  bool refusal_gate = true;
   // (a new field must join the matcher cache key, matcher_cache.cpp)
   uint64_t seed = 1;  // fold assignment and SGD order
 };
@@ -45,6 +50,8 @@ struct DemandAnalysis {
   std::vector<std::string> attributes;  // P: affordances of the categories the demand implies
   std::vector<CategoryScore> ranked;    // T: every category, best first
   std::vector<std::string> excluded;    // categories the demand rules out by name ("not the bed")
+  double in_house = 1;                  // the gate: the probability the demand is one of a house
+  bool outside = false;                 // under the gate's threshold: refused, whatever is in view
 };
 
 struct MatchedObject {
@@ -62,6 +69,7 @@ struct MatchResult {
 // What training measured on its own held-out folds.
 struct MatcherTraining {
   size_t instructions = 0;
+  size_t outside = 0;  // demands nothing satisfies, in calibration and threshold
   int folds = 0;
   double heldout_top1 = 0;               // top-ranked category is an answer
   double heldout_balanced_accuracy = 0;  // of refusing vs matching at the threshold
@@ -88,6 +96,9 @@ class DemandMatcher {
                     const std::vector<std::string>& visible_categories) const;
   // The calibrated score a category needs to be matched.
   double threshold() const { return threshold_; }
+  // The gate's probability under which a demand is refused as one from outside a house
+  // (0: no gate, the training set had no outside demands).
+  double gate_threshold() const { return gated_ ? gate_threshold_ : 0; }
   const MatcherTraining& training() const { return training_; }
 
  private:
@@ -101,6 +112,8 @@ class DemandMatcher {
     std::vector<double> probability;  // per category, table order
     std::vector<int> attribute;       // the closest affordance of each (-1: none)
     std::vector<int> excluded;        // ruled out by name; their probability is 0
+    double in_house = 1;
+    bool outside = false;
   };
   Scored score(std::string_view demand) const;
   std::string save() const;
@@ -116,6 +129,9 @@ class DemandMatcher {
   BaseScorer scorer_;
   NegationParser negation_;
   Calibrator calibrator_;
+  bool gated_ = false;
+  Calibrator gate_;  // over gate_row(): is the demand one of the house
+  double gate_threshold_ = 0;
   double threshold_ = 0.5;
   MatcherTraining training_;
   std::shared_ptr<Cache> cache_;

@@ -36,6 +36,8 @@ void TextFeaturizer::save(BinaryWriter& w) const {
   w.pod(uint64_t(vocabulary_.size()));
   for (const auto& [term, id] : vocabulary_) w.str(term), w.pod(id);
   w.pods(idf_);
+  w.pods(word_);
+  w.pod(unseen_idf_);
 }
 
 void TextFeaturizer::load(BinaryReader& r, const WordNet* wordnet) {
@@ -47,6 +49,8 @@ void TextFeaturizer::load(BinaryReader& r, const WordNet* wordnet) {
     vocabulary_.emplace(std::move(term), r.pod<uint32_t>());
   }
   idf_ = r.pods<float>();
+  word_ = r.pods<uint8_t>();
+  unseen_idf_ = r.pod<float>();
 }
 
 double dot(const SparseVector& a, const SparseVector& b) {
@@ -67,13 +71,20 @@ void TextFeaturizer::fit(const std::vector<TermBag>& documents) {
   vocabulary_.clear();
   idf_.clear();
   std::map<std::string, int> document_frequency;
+  std::set<std::string> words;
   for (const TermBag& doc : documents)
-    for (const auto& [term, weight] : doc) document_frequency[term]++;
+    for (const auto& [term, weight] : doc) {
+      document_frequency[term]++;
+      if (weight >= 1 && term.find(' ') == std::string::npos) words.insert(term);
+    }
+  word_.clear();
   const double n = double(documents.size());
   for (const auto& [term, df] : document_frequency) {
     vocabulary_.emplace(term, uint32_t(idf_.size()));
     idf_.push_back(float(std::log((n + 1) / (df + 1)) + 1));
+    word_.push_back(words.count(term) ? 1 : 0);
   }
+  unseen_idf_ = float(std::log(n + 1) + 1);
 }
 
 std::vector<std::string> TextFeaturizer::content_lemmas(std::string_view text) const {
@@ -118,6 +129,18 @@ TermBag TextFeaturizer::terms(std::string_view text) const {
     add_related(rel.gloss, options_.gloss_weight, false);
   }
   return TermBag(terms.begin(), terms.end());
+}
+
+double TextFeaturizer::unknown_share(const TermBag& terms) const {
+  double unknown = 0, all = 0;
+  for (const auto& [term, weight] : terms) {
+    if (weight < 1 || term.find(' ') != std::string::npos) continue;  // a content word only
+    auto it = vocabulary_.find(term);
+    const double idf = it == vocabulary_.end() ? unseen_idf_ : idf_[it->second];
+    all += idf * idf;
+    if (it == vocabulary_.end() || !word_[it->second]) unknown += idf * idf;
+  }
+  return all > 0 ? unknown / all : 0;
 }
 
 SparseVector TextFeaturizer::vectorize(const TermBag& terms) const {

@@ -61,6 +61,10 @@ class TextFeaturizer {
   // TF-IDF over the fitted vocabulary, L2-normalised; terms training never saw are dropped.
   SparseVector vectorize(const TermBag& terms) const;
   SparseVector vectorize(std::string_view text) const { return vectorize(terms(text)); }
+  // The share of a text's content-word mass (TF-IDF, squared) in words no training text used
+  // as a word of its own (a word only a WordNet neighbour brought in counts as unknown):
+  // 0.5 for "fly to the moon", whose "moon" nothing in a house says.
+  double unknown_share(const TermBag& terms) const;
 
   size_t dimension() const { return idf_.size(); }
 
@@ -73,6 +77,8 @@ class TextFeaturizer {
   const WordNet* wordnet_ = nullptr;
   std::map<std::string, uint32_t, std::less<>> vocabulary_;
   std::vector<float> idf_;
+  std::vector<uint8_t> word_;  // per vocabulary term: a training text used it as a word
+  float unseen_idf_ = 1;       // the IDF of a term no training document has
 };
 
 }  // namespace cogddn::core

@@ -66,7 +66,13 @@ Result<InstructionSet> InstructionSet::parse(std::string_view json_text, const s
       if (!part)
         return Error{source, "a demand set has parts \"seen\" and \"unseen\": name one as " +
                                  std::filesystem::path(source).filename().string() + ":seen"};
-      return InstructionSet(read_mapping(doc[part->c_str()], table), label);
+      std::vector<std::string> outside;
+      if (doc.has("outside") && doc["outside"].has(part->c_str())) {
+        const JsonView list = doc["outside"][part->c_str()];
+        if (!list.is_array()) list.fail("expected a list of demands");
+        for (size_t i = 0; i < list.size(); ++i) outside.push_back(list.at(i).str());
+      }
+      return InstructionSet(read_mapping(doc[part->c_str()], table), label, std::move(outside));
     }
     if (part)
       return Error{source, "a DDN-format file has no part \"" + *part + "\"; drop the suffix"};

@@ -1,7 +1,11 @@
 // Instruction -> categories data that the demand matcher trains and is evaluated on.
 // Two file shapes are read:
 //   DDN format    {"I need something to hold flowers.": ["Vase"], ...}
-//   demands.json  {"version": 1, "seen": {instruction: [Category, ...]}, "unseen": {...}}
+//   demands.json  {"version": 1, "seen": {instruction: [Category, ...]}, "unseen": {...},
+//                  "outside": {"seen": [demand, ...], "unseen": [...]}}
+// "outside" (optional) lists demands nothing in a house satisfies ("I want to climb a
+// mountain"): training calibrates refusal on the seen ones, evaluation counts how many of the
+// unseen ones are refused.
 // A file spec may name a part: "demands.json:seen", "demands.json:unseen". Every category
 // must be in the category table; errors name the file and the entry.
 #pragma once
@@ -25,8 +29,9 @@ struct Instruction {
 class InstructionSet {
  public:
   InstructionSet() = default;
-  InstructionSet(std::vector<Instruction> items, std::string source)
-      : items_(std::move(items)), source_(std::move(source)) {}
+  InstructionSet(std::vector<Instruction> items, std::string source,
+                 std::vector<std::string> outside = {})
+      : items_(std::move(items)), source_(std::move(source)), outside_(std::move(outside)) {}
 
   // Loads "path" or "path:seen" / "path:unseen". A demands.json file needs its part named;
   // a DDN file has no parts.
@@ -43,10 +48,13 @@ class InstructionSet {
   bool empty() const { return items_.empty(); }
   // Where the items came from ("demands.json:seen"), for messages and reports.
   const std::string& source() const { return source_; }
+  // Demands nothing in a house satisfies, to be refused (demands.json's "outside" part).
+  const std::vector<std::string>& outside() const { return outside_; }
 
  private:
   std::vector<Instruction> items_;
   std::string source_;
+  std::vector<std::string> outside_;
 };
 
 // Splits "file.json:seen" into the path and the part; no part when the suffix is not one.

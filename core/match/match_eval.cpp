@@ -44,13 +44,21 @@ void MatchCounts::add(const MatchCounts& o) {
   positives_matched_right += o.positives_matched_right;
   threshold_sum += o.threshold_sum;
   models += o.models;
+  outside += o.outside;
+  outside_refused += o.outside_refused;
 }
 
 MatchCounts evaluate_scorer(const CategoryScorer& score, double threshold,
                             const std::vector<Instruction>& train,
                             const std::vector<Instruction>& test, const CategoryTable& table,
-                            const RefusalCaseOptions& refusal) {
+                            const RefusalCaseOptions& refusal,
+                            const std::vector<std::string>& outside) {
   MatchCounts m;
+  for (const std::string& demand : outside) {
+    const std::vector<double> s = score(demand);
+    m.outside++;
+    if (s.empty() || *std::max_element(s.begin(), s.end()) < threshold) m.outside_refused++;
+  }
   m.threshold_sum = threshold;
   m.models = 1;
   std::vector<std::vector<double>> scores;
@@ -87,14 +95,15 @@ MatchCounts evaluate_scorer(const CategoryScorer& score, double threshold,
 
 MatchCounts evaluate_matcher(const DemandMatcher& matcher, const std::vector<Instruction>& train,
                              const std::vector<Instruction>& test, const CategoryTable& table,
-                             const RefusalCaseOptions& refusal) {
+                             const RefusalCaseOptions& refusal,
+                             const std::vector<std::string>& outside) {
   auto score = [&](std::string_view demand) {
     std::vector<double> s(table.size(), 0.0);
     for (const CategoryScore& c : matcher.analyze(demand).ranked)
       s[size_t(table.find(c.category)->index)] = c.score;
     return s;
   };
-  return evaluate_scorer(score, matcher.threshold(), train, test, table, refusal);
+  return evaluate_scorer(score, matcher.threshold(), train, test, table, refusal, outside);
 }
 
 Result<TfidfNearestNeighbour> TfidfNearestNeighbour::train(const std::vector<Instruction>& train,
@@ -154,11 +163,11 @@ Result<MatchCounts> evaluate(MatchMethod method, const InstructionSet& train,
     const TfidfNearestNeighbour& baseline = *b;
     auto score = [&](std::string_view d) { return baseline.scores(d); };
     return evaluate_scorer(score, baseline.threshold(), train.items(), test.items(), table,
-                           options.refusal);
+                           options.refusal, test.outside());
   }
   auto m = DemandMatcher::train(train, table, options);
   if (!m) return m.error();
-  return evaluate_matcher(*m, train.items(), test.items(), table, options.refusal);
+  return evaluate_matcher(*m, train.items(), test.items(), table, options.refusal, test.outside());
 }
 
 Result<MatchCounts> cross_validate(MatchMethod method, const InstructionSet& data, int folds,

@@ -32,6 +32,9 @@ struct MatchCounts {
   size_t positives_matched_right = 0;
   double threshold_sum = 0;  // of the models measured (one, or one per fold)
   size_t models = 0;
+  // the test set's outside demands (nothing satisfies them) and how many were refused, the
+  // whole category table in view
+  size_t outside = 0, outside_refused = 0;
 
   double top1() const { return demands ? double(top1_right) / double(demands) : 0; }
   double recall_at_3() const { return demands ? recall_at_3_sum / double(demands) : 0; }
@@ -45,22 +48,26 @@ struct MatchCounts {
     return positives ? double(positives_matched_right) / double(positives) : 0;
   }
   double threshold() const { return models ? threshold_sum / double(models) : 0; }
+  double outside_refusal() const { return outside ? double(outside_refused) / double(outside) : 0; }
   void add(const MatchCounts& other);
 };
 
 // Category scores in table order for a demand.
 using CategoryScorer = std::function<std::vector<double>(std::string_view)>;
 
-// Scores `test` with `score` and the refusal cases built against `train`.
+// Scores `test` with `score` and the refusal cases built against `train`; `outside`: demands
+// nothing satisfies, each refused when no category reaches the threshold.
 MatchCounts evaluate_scorer(const CategoryScorer& score, double threshold,
                             const std::vector<Instruction>& train,
                             const std::vector<Instruction>& test, const CategoryTable& table,
-                            const RefusalCaseOptions& refusal = {});
+                            const RefusalCaseOptions& refusal = {},
+                            const std::vector<std::string>& outside = {});
 
 // The learned matcher on `test` (its threshold and calibrated scores).
 MatchCounts evaluate_matcher(const DemandMatcher& matcher, const std::vector<Instruction>& train,
                              const std::vector<Instruction>& test, const CategoryTable& table,
-                             const RefusalCaseOptions& refusal = {});
+                             const RefusalCaseOptions& refusal = {},
+                             const std::vector<std::string>& outside = {});
 
 // The reference baseline: a category scores the best cosine of a training instruction
 // that lists it, over plain TF-IDF of lower-case words.

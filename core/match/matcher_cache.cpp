@@ -50,12 +50,14 @@ Result<std::string> cache_key(const InstructionSet& train, const CategoryTable& 
   w.pod(b.linear.seed), w.pod(b.category_example_weight), w.pod(b.attribute_example_weight);
   w.pod(b.neighbour_votes), w.pod(opts.calibration_folds), w.pod(opts.refusal.visible_count);
   w.pod(opts.refusal.near_count), w.pod(opts.refusal.seed), w.pod(opts.max_attributes);
-  w.pod(opts.extra_attributes), w.pod(opts.seed);
+  w.pod(opts.extra_attributes), w.pod(opts.refusal_gate), w.pod(opts.seed);
   for (const Instruction& ins : train.items()) {
     w.str(ins.text);
     for (const std::string& c : ins.categories) w.str(c);
     w.str("");
   }
+  w.str("outside");
+  for (const std::string& text : train.outside()) w.str(text);
   auto attributes = category_attributes(table, opts.extra_attributes);
   if (!attributes) return attributes.error();
   for (const Category& c : table.all()) {
@@ -97,6 +99,9 @@ std::string DemandMatcher::save() const {
   for (const Attribute& a : attributes_) w.str(a.text), write_sparse(w, a.vector);
   scorer_.save(w);
   w.pod(calibrator_.weights());
+  w.pod(gated_);
+  w.pod(gate_.weights());
+  w.pod(gate_threshold_);
   w.pod(threshold_);
   w.pod(training_);
   return w.bytes();
@@ -120,6 +125,9 @@ DemandMatcher DemandMatcher::load(std::string_view bytes, const CategoryTable& t
   for (Attribute& a : m.attributes_) a.text = r.str(), a.vector = read_sparse(r);
   m.scorer_.load(r, wordnet);
   m.calibrator_.set_weights(r.pod<std::array<double, kCalibrationFeatures + 1>>());
+  m.gated_ = r.pod<bool>();
+  m.gate_.set_weights(r.pod<std::array<double, kCalibrationFeatures + 1>>());
+  m.gate_threshold_ = r.pod<double>();
   m.threshold_ = r.pod<double>();
   m.training_ = r.pod<MatcherTraining>();
   if (!r.at_end() || m.names_.size() != table.size()) throw std::runtime_error("not this table's");

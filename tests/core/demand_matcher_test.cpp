@@ -125,6 +125,41 @@ TEST(DemandMatcher, RefusesFlowersWithoutAVaseAndAcceptsWithOne) {
   }
 }
 
+// "I want to fly to the moon" once matched Newspaper (the demand set swats a fly with one):
+// its "fly" lands on that instruction and nothing in the house competes. The gate, trained
+// on the demand set's outside demands against its own held-out demands, refuses it; no
+// outside demand says "fly" or "moon", so this is not recall of a training sentence.
+TEST(DemandMatcher, RefusesDemandsFromOutsideTheHouseButNotTheHousesOwn) {
+  const DemandMatcher& m = default_matcher();
+  ASSERT_GT(m.gate_threshold(), 0);
+  // the held-out outside demands (demands.json's unseen part): many are refused, each saying
+  // why, with every score under the matching threshold
+  auto held = InstructionSet::load(test::asset("demands.json:unseen"), table());
+  ASSERT_TRUE(held.ok());
+  ASSERT_GE(held->outside().size(), 10u);
+  size_t refused = 0;
+  for (const std::string& d : held->outside()) {
+    const MatchResult r = m.match(d, {"Newspaper", "Toilet", "Sofa", "Cup", "Bed", "Laptop"});
+    if (!r.analysis.outside) continue;
+    ++refused;
+    EXPECT_TRUE(r.matched.empty()) << d << ": " << r.explanation;
+    EXPECT_NE(r.explanation.find("outside a house"), std::string::npos) << r.explanation;
+    for (const CategoryScore& s : r.analysis.ranked) EXPECT_LT(s.score, m.threshold()) << d;
+  }
+  EXPECT_GE(double(refused), 0.4 * double(held->outside().size()));
+  // demands of the house pass the gate, words it never saw in training too
+  for (const char* demand : {"I need something to hold my flowers", "I'm thirsty",
+                             "Oh no, I'm bursting for a wee.", "I want to prepare a BLT."}) {
+    const DemandAnalysis a = m.analyze(demand);
+    EXPECT_FALSE(a.outside) << demand;
+    EXPECT_GE(a.ranked.front().score, m.threshold()) << demand;
+  }
+  // DDN's files have no outside demands: no gate
+  if (test::has_shared_data()) {
+    EXPECT_EQ(ddn_matcher().gate_threshold(), 0);
+  }
+}
+
 TEST(DemandMatcher, MatchedObjectsAreBestFirstAndKeepDetectionIndices) {
   const MatchResult r = default_matcher().match("I'm thirsty, is there anything to drink from?",
                                                 {"Sofa", "Cup", "Television", "Bottle", "Cup"});

@@ -83,26 +83,32 @@ TEST(DemandsAsset, NoInstructionIsANearCopyOfADdnInstruction) {
     for (const std::string& w : g) n += !is_stop_word(w);
     return n;
   };
+  auto check = [&](const std::string& ours_text) {
+    EXPECT_FALSE(ddn_texts.count(normalised(ours_text)))
+        << "copies a DDN instruction: " << ours_text;
+    const std::set<Gram> ours = four_grams(ours_text);
+    for (const auto& [text, theirs] : ddn) {
+      int shared = 0;
+      for (const Gram& g : ours) {
+        if (!theirs.count(g)) continue;
+        ++shared;
+        EXPECT_LT(content_words(g), 2)
+            << "\"" << ours_text << "\" borrows \"" << g[0] << " " << g[1] << " " << g[2] << " "
+            << g[3] << "\" from \"" << text << "\"";
+      }
+      EXPECT_LE(shared, 2) << "\"" << ours_text << "\" shares " << shared << " 4-grams with \""
+                           << text << "\"";
+    }
+  };
+  size_t outside = 0;
   for (const std::string part : {"seen", "unseen"}) {
     const InstructionSet set = load_part(part);
-    for (const Instruction& ins : set.items()) {
-      EXPECT_FALSE(ddn_texts.count(normalised(ins.text)))
-          << "copies a DDN instruction: " << ins.text;
-      const std::set<Gram> ours = four_grams(ins.text);
-      for (const auto& [text, theirs] : ddn) {
-        int shared = 0;
-        for (const Gram& g : ours) {
-          if (!theirs.count(g)) continue;
-          ++shared;
-          EXPECT_LT(content_words(g), 2)
-              << "\"" << ins.text << "\" borrows \"" << g[0] << " " << g[1] << " " << g[2] << " "
-              << g[3] << "\" from \"" << text << "\"";
-        }
-        EXPECT_LE(shared, 2) << "\"" << ins.text << "\" shares " << shared << " 4-grams with \""
-                             << text << "\"";
-      }
-    }
+    for (const Instruction& ins : set.items()) check(ins.text);
+    // The demands nothing in a house satisfies are the team's own writing too.
+    for (const std::string& text : set.outside()) check(text);
+    outside += set.outside().size();
   }
+  EXPECT_GT(outside, 0u);
 }
 
 TEST(DemandsAsset, IsTheDefaultTrainingData) {

@@ -50,6 +50,9 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                "head for landmarks the knowledge base says the wanted categories were found "
                "with (off by default: it cost SPL on the development split; "
                "docs/knowledge_base.md)");
+  cmd.add_flag("--copy-reflection-across-houses", f->copy_reflection_across_houses,
+               "let reflection entries decide in houses other than the one that wrote them "
+               "(off by default: such copies cost SPL; docs/knowledge_base.md)");
   cmd.add_option("--matcher", f->matcher, "learned, or oracle (the episode's true categories)")
       ->check(CLI::IsMember({"learned", "oracle"}));
   cmd.add_option(
@@ -137,6 +140,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objec
   c.exploit_single_action = !f.exploit_sequences;
   c.stop_min_success = f.stop_min_success;
   c.exploration_prior = f.exploration_prior;
+  c.copy_reflection_across_houses = f.copy_reflection_across_houses;
   c.oracle_matcher = f.matcher == "oracle";
   c.train_instructions = f.train_instructions;
   return c;

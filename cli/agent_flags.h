@@ -41,6 +41,7 @@ struct AgentFlags {
   bool exploit_sequences = false;
   double stop_min_success = 0.3;
   bool exploration_prior = false;
+  bool copy_reflection_across_houses = false;
   std::string matcher = "learned";
   std::string train_instructions;
 };

@@ -59,16 +59,23 @@ void StopCalibration::add(const KbEntry& e) {
 
 StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) const {
   StopEvidence out;
-  auto it = stops_.find({q.perception, q.category});
-  if (it == stops_.end()) return out;
   // The query's score is banded as the entries' are, so equal bands compare equal.
   const double score = score_band(q.score);
   std::vector<std::pair<double, const Stop*>> near;
-  for (const Stop& s : it->second) {
-    const double dd = std::abs(s.distance_m - q.distance_m);
-    const double ds = std::abs(s.score - score);
-    if (dd > p.distance_window_m + 1e-9 || ds > p.score_window + 1e-9) continue;
-    near.push_back({dd / p.distance_window_m + ds / std::max(p.score_window, 1e-9), &s});
+  auto gather = [&](const std::vector<Stop>& stops) {
+    for (const Stop& s : stops) {
+      const double dd = std::abs(s.distance_m - q.distance_m);
+      const double ds = std::abs(s.score - score);
+      if (dd > p.distance_window_m + 1e-9 || ds > p.score_window + 1e-9) continue;
+      near.push_back({dd / p.distance_window_m + ds / std::max(p.score_window, 1e-9), &s});
+    }
+  };
+  if (q.category.empty()) {
+    for (auto it = stops_.lower_bound({q.perception, ""});
+         it != stops_.end() && it->first.first == q.perception; ++it)
+      gather(it->second);
+  } else if (auto it = stops_.find({q.perception, q.category}); it != stops_.end()) {
+    gather(it->second);
   }
   std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first < b.first : a.second->id < b.second->id;

@@ -3,7 +3,9 @@
 // the category, the estimated distance and bearing, the selected box, the detector's score
 // as the tag "score:0.4" and "stop-succeeded" or "stop-failed"); before a Done the fast
 // process asks for the stops of the same category and perception at a similar distance and
-// score, and does not stop where they mostly failed (docs/knowledge_base.md).
+// score, and does not stop where they mostly failed; it also compares the stops of any
+// category here with those one step nearer, and steps closer where nearer paid
+// (docs/knowledge_base.md).
 #pragma once
 
 #include <cstdint>
@@ -30,7 +32,7 @@ std::optional<double> stop_score_of(const KbEntry& entry);
 std::optional<bool> stop_outcome_of(const KbEntry& entry);
 
 struct StopQuery {
-  std::string category;
+  std::string category;    // "" = stops at any category
   std::string perception;  // Situation::perception
   double distance_m = 0;   // the agent's estimate
   double score = 1;

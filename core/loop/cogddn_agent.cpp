@@ -6,6 +6,7 @@
 
 #include "core/common/clock.h"
 #include "core/common/rng.h"
+#include "core/kb/transfer.h"
 #include "core/loop/situation_builder.h"
 #include "core/perception/camera_frame.h"
 #include "core/reason/builtin/geometry_text.h"
@@ -268,6 +269,7 @@ KbEntry CogDdnAgent::reflection_entry(const Hindrance& h, const Thought& correct
   e.reasoning = corrected.reasoning;
   e.decision = corrected.decision;
   e.tags = {"reflection", hindrance_name(h.kind), std::string(kb_process_name(last_->process))};
+  if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
   e.episode_id = spec_.episode_id;
   e.step = last_->step;
   return e;
@@ -385,11 +387,57 @@ std::string score_text(double score) {
 
 // A MoveAhead fits: a 0.25 m step, the body's 0.2 m radius and a margin (exploit_policy.h).
 constexpr double kStepClearanceM = 0.53;
+constexpr double kMoveStepM = 0.25;
+// Stops compared for the distance to stop at: this much nearer or farther, and as confident.
+constexpr StopParams kStopDistanceWindow{0.15, 0.15};
+// At most this many entries of a pooled comparison are listed in the record.
+constexpr size_t kPooledShown = 4;
+// How many more neighbours are fetched when other houses' reflection entries are left out.
+constexpr int kTransferFetchFactor = 8;
+
+void note_consulted(const std::vector<int64_t>& ids, size_t at_most, StepRecord& rec) {
+  for (size_t i = 0; i < std::min(ids.size(), at_most); ++i) rec.kb_consulted.push_back(ids[i]);
+}
+
+std::string stops_text(const StopEvidence& ev) {
+  return std::to_string(ev.succeeded) + " of " + std::to_string(ev.count()) + " (" +
+         entry_list(ev.entries) + ")";
+}
 
 }  // namespace
 
+bool CogDdnAgent::step_closer_pays(const TargetEstimate& target, Decision& d,
+                                   StepRecord& rec) const {
+  if (spec_.stop_closer_gain <= 0) return false;
+  const StopCalibration& stops = kb_->stops();
+  const StopEvidence here =
+      stops.evidence({"", perception_input_, target.distance_m, target.score}, kStopDistanceWindow);
+  if (here.failed < spec_.stop_closer_failures) return false;
+  const StopEvidence nearer = stops.evidence(
+      {"", perception_input_, target.distance_m - kMoveStepM, target.score}, kStopDistanceWindow);
+  if (nearer.count() < spec_.stop_closer_failures ||
+      nearer.success_rate() < here.success_rate() + spec_.stop_closer_gain)
+    return false;
+  note_consulted(here.entries, kPooledShown, rec);
+  note_consulted(nearer.entries, kPooledShown, rec);
+  rec.process = StepProcess::ExploitKb;
+  d.thought.reasoning = "Past stops at anything seen like this (about " +
+                        fixed1(target.distance_m) + " m, score " + score_text(target.score) +
+                        ") succeeded in " + stops_text(here) + ", one step nearer (about " +
+                        fixed1(target.distance_m - kMoveStepM) + " m) in " + stops_text(nearer) +
+                        ", so I move closer first.";
+  d.thought.decision = {Action::MoveAhead};
+  d.thought.selected_box.reset();
+  d.action = Action::MoveAhead;
+  return true;
+}
+
 void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Decision& d,
                              StepRecord& rec) {
+  const bool can_step = target.distance_m > spec_.stop_closer_m &&
+                        std::abs(target.bearing_deg) <= 15 &&
+                        view.free_space.ahead_clear_m >= kStepClearanceM;
+  if (can_step && step_closer_pays(target, d, rec)) return;
   const StopEvidence ev =
       kb_->stops().evidence({target.category, perception_input_, target.distance_m, target.score});
   if (ev.count() == 0) return;
@@ -403,10 +451,7 @@ void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Dec
     return;
   }
   rec.process = StepProcess::ExploitKb;
-  const bool closer = target.distance_m > spec_.stop_closer_m &&
-                      std::abs(target.bearing_deg) <= 15 &&
-                      view.free_space.ahead_clear_m >= kStepClearanceM;
-  if (closer) {
+  if (can_step) {
     d.thought.reasoning = "Stopping succeeded in only " + past + ", so I move closer first.";
     d.thought.decision = {Action::MoveAhead};
     d.thought.selected_box.reset();
@@ -428,8 +473,16 @@ void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Dec
 std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation& s,
                                              StepRecord& rec) const {
   if (!kb_use_allows(spec_.kb_use, process)) return {};
-  std::vector<KbMatch> examples = kb_->nearest(s, spec_.kb_neighbours);
-  for (const KbMatch& m : examples) rec.kb_consulted.push_back(m.entry->id);
+  // The nearest that may decide here: more are fetched, as other houses' corrections drop out.
+  const bool across = spec_.copy_reflection_across_houses;
+  const int fetch = spec_.kb_neighbours * (across ? 1 : kTransferFetchFactor);
+  std::vector<KbMatch> examples;
+  for (KbMatch& m : kb_->nearest(s, fetch)) {
+    if (int(examples.size()) == spec_.kb_neighbours) break;
+    if (!transfers_to(*m.entry, spec_.house, across)) continue;
+    rec.kb_consulted.push_back(m.entry->id);
+    examples.push_back(std::move(m));
+  }
   return examples;
 }
 
@@ -484,6 +537,7 @@ void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
   e.tags = {kStopTag, f.succeeded ? kStopSucceededTag : kStopFailedTag,
             stop_score_tag(stop_->score), "exploit"};
   for (const std::string& c : stop_->context) e.tags.push_back(context_tag(c));
+  if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
   e.episode_id = spec_.episode_id;
   e.step = stop_->step;
   kb_->add(std::move(e));

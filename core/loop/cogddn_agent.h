@@ -47,6 +47,13 @@ struct CogDdnSpec {
   double stop_closer_m = 0.7;
   // ... and the target given up (looking on) only after this many failed stops like it.
   int stop_reject_failures = 3;
+  // A step closer also where past stops one step nearer (any category, same perception)
+  // succeeded this much more often, once stops like this one failed stop_closer_failures
+  // times: the distance to stop at, learned from outcomes (chosen on training rounds).
+  double stop_closer_gain = 0.1;
+  int stop_closer_failures = 3;
+  // Reflection entries from other houses decide on the fast path too (kb/transfer.h).
+  bool copy_reflection_across_houses = false;
   // The exploration prior (with --kb-use exploit or all): head for a landmark in view where
   // the categories looked for were found before. Off by default: on the development split
   // it cost SPL (docs/knowledge_base.md).
@@ -58,6 +65,7 @@ struct CogDdnSpec {
   // Where a run writes frame n as PNG ("<prefix>%04d.png"); reflection entries point there.
   std::string frame_path_prefix;
   std::string episode_id;
+  std::string house;  // the house reference; reflection entries are tagged with it
   double camera_height_m = 1.576;
 };
 
@@ -136,6 +144,9 @@ class CogDdnAgent : public Agent {
   // Calibrated stopping: `d` (a Done on `target`) kept, turned into a step closer, or the
   // target rejected, as past stops like it went.
   void check_stop(const View& view, const TargetEstimate& target, Decision& d, StepRecord& rec);
+  // The learned stopping distance: true (and `d` a step closer) where past stops one step
+  // nearer succeeded clearly more often than those like this one.
+  bool step_closer_pays(const TargetEstimate& target, Decision& d, StepRecord& rec) const;
   // The nearest experiences for `process` when --kb-use allows it, noted in the record.
   std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
   // The corrected experience reflection stores for the snapshot before hindrance `h`.

@@ -16,6 +16,7 @@ Json agent_config_to_json(const AgentConfig& c) {
             {"exploit_single_action", c.exploit_single_action},
             {"stop_min_success", c.stop_min_success},
             {"exploration_prior", c.exploration_prior},
+            {"copy_reflection_across_houses", c.copy_reflection_across_houses},
             {"matcher", c.oracle_matcher ? "oracle" : "learned"},
             {"train_instructions",
              c.train_instructions.empty() ? "assets/demands.json:seen" : c.train_instructions}};
@@ -77,6 +78,8 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto v = j.get("exploit_single_action")) c.exploit_single_action = v->boolean();
     if (auto v = j.get("stop_min_success")) c.stop_min_success = v->number_in(0, 1);
     if (auto v = j.get("exploration_prior")) c.exploration_prior = v->boolean();
+    if (auto v = j.get("copy_reflection_across_houses"))
+      c.copy_reflection_across_houses = v->boolean();
     if (auto v = j.get("matcher")) {
       const std::string m = v->str();
       if (m != "learned" && m != "oracle")

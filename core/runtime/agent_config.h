@@ -22,9 +22,10 @@ struct AgentConfig {
   KbUse kb_use = KbUse::Exploit;
   bool reflection = true;
   bool exploit_single_action = true;
-  double stop_min_success = 0.3;   // calibrated stopping (cogddn_agent.h); 0 = off
-  bool exploration_prior = false;  // the learned exploration prior (cogddn_agent.h)
-  bool oracle_matcher = false;     // --matcher oracle
+  double stop_min_success = 0.3;               // calibrated stopping (cogddn_agent.h); 0 = off
+  bool exploration_prior = false;              // the learned exploration prior (cogddn_agent.h)
+  bool copy_reflection_across_houses = false;  // kb/transfer.h
+  bool oracle_matcher = false;                 // --matcher oracle
   // What the matcher learns from: a DDN-format file or demands.json:part; "" = the
   // embedded default (assets/demands.json:seen).
   std::string train_instructions;

@@ -47,10 +47,12 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.exploit_single_action = config.exploit_single_action;
   spec.stop_min_success = config.stop_min_success;
   spec.exploration_prior = config.exploration_prior;
+  spec.copy_reflection_across_houses = config.copy_reflection_across_houses;
   spec.perception = config.perception;
   if (config.oracle_matcher) spec.oracle_categories = ctx.goal_categories;
   spec.frame_path_prefix = ctx.frame_path_prefix;
   spec.episode_id = ctx.episode_id;
+  spec.house = ctx.house;
   spec.camera_height_m = ctx.camera_height_m;
   auto reasoner = make_reasoner(config.reasoner, config.model_backend,
                                 std::make_shared<BuiltinReasoner>(*matcher));

@@ -26,6 +26,7 @@ struct AgentContext {
   std::string episode_id;
   std::string frame_path_prefix;  // where reflection entries' frames will be
   double camera_height_m = 1.576;
+  std::string house;  // the house reference ("gen:17"); reflection entries name it
 };
 
 Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const AgentContext& context);

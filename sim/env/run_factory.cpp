@@ -97,6 +97,7 @@ core::Result<PreparedRun> RunFactory::prepare_in(const World& world, const RunRe
   ctx.oracle = world.oracle;
   if (request.agent.kb_use != core::KbUse::None) ctx.kb = kb.reader;
   ctx.episode_id = spec.id;
+  ctx.house = spec.house;
   ctx.frame_path_prefix = request.frame_path_prefix;
   ctx.camera_height_m = spec_.camera.camera_height_m;
   auto agent = core::make_agent(request.agent, ctx);

@@ -95,6 +95,7 @@ core::Result<PoolStats> run_episode_pool(const std::vector<core::EvalEpisode>& e
         ctx.oracle = world->oracle;
         ctx.kb = spec.kb;
         ctx.episode_id = e->spec.id;
+        ctx.house = e->spec.house;
         ctx.camera_height_m = spec.camera.camera_height_m;
         auto agent = core::make_agent(spec.agent, ctx);
         if (!agent) return fail(agent.error().within(e->spec.id));

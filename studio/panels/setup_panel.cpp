@@ -82,8 +82,11 @@ void draw_setup_panel(ViewModel& vm) {
   ImGui::SameLine();
   ImGui::Checkbox("single-action exploit", &a.exploit_single_action);
   ImGui::Checkbox("oracle matcher", &a.oracle_matcher);
-  // Calibrated stopping: refuse a Done where past stops like it mostly failed (0 = off).
   ImGui::Checkbox("exploration prior", &a.exploration_prior);
+  ImGui::SameLine();
+  // Off by default: a correction written in one house misled the agent in others.
+  ImGui::Checkbox("reflection across houses", &a.copy_reflection_across_houses);
+  // Calibrated stopping: refuse a Done where past stops like it mostly failed (0 = off).
   const double stop_lo = 0, stop_hi = 1;
   ImGui::SliderScalar("stop min success", ImGuiDataType_Double, &a.stop_min_success, &stop_lo,
                       &stop_hi, "%.2f");

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "core/kb/store.h"
+#include "core/kb/transfer.h"
 #include "core/loop/baseline_agents.h"
 #include "core/reason/builtin/builtin_reasoner.h"
 #include "core/runtime/agent_factory.h"
@@ -27,11 +29,14 @@ std::shared_ptr<Reasoner> builtin() {
 
 // An agent whose matcher is the oracle's (so tests exercise the processes, not matching),
 // with oracle perception unless noisy is asked for.
-CogDdnAgent make_agent(std::vector<std::string> goals, KbSnapshot kb = {}, bool reflection = true) {
+CogDdnAgent make_agent(std::vector<std::string> goals, KbSnapshot kb = {}, bool reflection = true,
+                       const std::string& house = "gen:1", bool across_houses = false) {
   CogDdnSpec spec;
   spec.perception.mode = PerceptionSpec::Mode::Oracle;
   spec.oracle_categories = std::move(goals);
   spec.reflection = reflection;
+  spec.house = house;
+  spec.copy_reflection_across_houses = across_houses;
   return CogDdnAgent(spec, builtin(), std::move(kb));
 }
 
@@ -216,6 +221,8 @@ TEST(CogDdnAgent, ReflectionWritesAnEntryThatTheFastPathUsesNextTime) {
   EXPECT_EQ(written[0].source, KbSource::Reflection);
   EXPECT_EQ(written[0].situation.process, KbProcess::Exploit);
   EXPECT_EQ(written[0].situation.target_categories, std::vector<std::string>{"Mug"});
+  EXPECT_NE(std::find(written[0].tags.begin(), written[0].tags.end(), "house:gen:1"),
+            written[0].tags.end());
 
   // Store it, and meet the same situation again with a fresh agent.
   const fs::path dir = fs::temp_directory_path() / ("cogddn_reflect_" + std::to_string(::getpid()));
@@ -236,7 +243,41 @@ TEST(CogDdnAgent, ReflectionWritesAnEntryThatTheFastPathUsesNextTime) {
   EXPECT_EQ(*first.action, corrected) << "the stored correction decides, not the straight move";
   ASSERT_TRUE(first.thought.kb_entry);
   EXPECT_EQ(first.kb_consulted.front(), *first.thought.kb_entry);
+
+  // In another house the correction is not copied (kb/transfer.h) unless asked for.
+  auto meet_in = [&](const std::string& house, bool across) {
+    CogDdnAgent other = make_agent({"Mug"}, *snapshot, true, house, across);
+    other.reset("I want a hot drink", 1);
+    FakeEnvironment there(scene);
+    there.hidden = env.hidden;
+    there.reset(blocked_step->pose);
+    return other.decide(there.observe());
+  };
+  const StepRecord elsewhere = meet_in("gen:2", false);
+  EXPECT_EQ(elsewhere.process, StepProcess::Exploit);
+  EXPECT_FALSE(elsewhere.thought.kb_entry);
+  EXPECT_TRUE(elsewhere.kb_consulted.empty());
+  EXPECT_EQ(elsewhere.action, Action::MoveAhead);
+  const StepRecord copied = meet_in("gen:2", true);
+  EXPECT_EQ(copied.process, StepProcess::ExploitKb);
+  EXPECT_EQ(copied.action, corrected);
   fs::remove_all(dir);
+}
+
+TEST(KbTransfer, ReflectionEntriesDecideInTheirOwnHouseExpertAndUserEntriesEverywhere) {
+  KbEntry e;
+  e.source = KbSource::Reflection;
+  e.tags = {"reflection", house_tag("gen:7")};
+  EXPECT_TRUE(transfers_to(e, "gen:7", false));
+  EXPECT_FALSE(transfers_to(e, "gen:8", false));
+  EXPECT_FALSE(transfers_to(e, "", false));
+  EXPECT_TRUE(transfers_to(e, "gen:8", true));
+  e.tags = {"reflection"};  // written before entries named their house
+  EXPECT_FALSE(transfers_to(e, "gen:7", false));
+  e.source = KbSource::Expert;
+  EXPECT_TRUE(transfers_to(e, "gen:8", false));
+  e.source = KbSource::User;
+  EXPECT_TRUE(transfers_to(e, "", false));
 }
 
 TEST(CogDdnAgent, RunsAnEpisodeWithNoOracleAnywhere) {

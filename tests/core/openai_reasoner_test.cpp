@@ -656,7 +656,8 @@ TEST(OpenAiReasoner, TheKeyNeverAppearsInAnyTraceLogExchangeOrError) {
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
   auto agent = make_agent(
-      config, AgentContext{kDemand, {"Mug"}, nullptr, {}, "leak", dir + "/frames/", 1.576});
+      config,
+      AgentContext{kDemand, {"Mug"}, nullptr, {}, "leak", dir + "/frames/", 1.576, "gen:0"});
   ASSERT_TRUE(agent.ok()) << agent.error().message();
   auto writer = RunWriter::create(dir);
   ASSERT_TRUE(writer.ok());

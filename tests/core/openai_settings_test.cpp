@@ -208,13 +208,15 @@ TEST(MakeAgent, BuildsAnOpenAiAgentFromItsConfig) {
   AgentConfig c;
   c.reasoner = "openai";
   c.model_backend = test::test_settings(server);
-  auto agent = make_agent(c, AgentContext{"I am thirsty", {"Mug"}, nullptr, {}, "e1", "", 1.576});
+  auto agent =
+      make_agent(c, AgentContext{"I am thirsty", {"Mug"}, nullptr, {}, "e1", "", 1.576, "gen:0"});
   ASSERT_TRUE(agent.ok()) << agent.error().message();
   const auto* cog = dynamic_cast<const CogDdnAgent*>(agent->get());
   ASSERT_NE(cog, nullptr);
   EXPECT_EQ(cog->modality(), "RGB-D + detections");
   c.model_backend.model.model.clear();
-  auto none = make_agent(c, AgentContext{"I am thirsty", {"Mug"}, nullptr, {}, "e1", "", 1.576});
+  auto none =
+      make_agent(c, AgentContext{"I am thirsty", {"Mug"}, nullptr, {}, "e1", "", 1.576, "gen:0"});
   ASSERT_FALSE(none.ok());
   EXPECT_NE(none.error().message().find("names no model"), std::string::npos);
 }

@@ -204,6 +204,101 @@ TEST(CalibratedStopping, ASucceededStopKeepsTheDoneAndSaysSo) {
       << r.again.thought.reasoning;
 }
 
+TEST(StopCalibration, AnEmptyCategoryPoolsTheStopsOfEveryCategory) {
+  StopCalibration c;
+  c.add(stop_entry(1, "Bed", 1.2, 0.7, false));
+  c.add(stop_entry(2, "Sofa", 1.1, 0.7, true));
+  c.add(stop_entry(3, "Chair", 1.2, 0.7, true, "RGB-D"));  // another perception
+  const StopEvidence e = c.evidence({"", "RGB", 1.2, 0.7});
+  EXPECT_EQ(e.failed, 1);
+  EXPECT_EQ(e.succeeded, 1);
+  EXPECT_EQ(e.entries, (std::vector<int64_t>{1, 2}));
+}
+
+// A Done at a mug straight ahead with room to step (no stop entries yet), and the stop entry
+// the analytic process writes for it.
+struct OpenDone {
+  SyntheticScene scene;
+  StepRecord done;
+  KbEntry stop;
+};
+OpenDone open_done() {
+  OpenDone out;
+  out.scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.0, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
+  FakeEnvironment env(out.scene);
+  env.reset({{0, 0}, 0, 0});
+  CogDdnAgent agent = mug_agent({});
+  agent.reset("I want a hot drink", 1);
+  const auto records = drive_to_done(agent, env);
+  EXPECT_FALSE(records.empty());
+  if (records.empty()) return out;
+  out.done = records.back();
+  agent.observe_outcome({true, false});
+  const std::vector<KbEntry> written = agent.take_experiences();
+  EXPECT_EQ(written.size(), 1u);
+  if (!written.empty()) out.stop = written[0];
+  return out;
+}
+
+// Stops at other categories, `failed_here` failed ones at the Done's distance and
+// `succeeded_nearer` succeeded ones a step nearer; the agent's next decision at that Done.
+StepRecord meet_done_after(const OpenDone& d, int failed_here, int succeeded_nearer,
+                           std::vector<int64_t>* ids = nullptr) {
+  std::vector<KbEntry> stops;
+  const double at = d.stop.situation.target_distance_m;
+  for (int i = 0; i < failed_here + succeeded_nearer; ++i) {
+    KbEntry e = d.stop;
+    const bool nearer = i >= failed_here;
+    e.situation.target_categories = {i % 2 ? "Bed" : "Sofa"};
+    e.situation.target_distance_m = nearer ? at - 0.25 : at;
+    e.tags = {kStopTag, nearer ? kStopSucceededTag : kStopFailedTag, stop_score_tag(1.0)};
+    stops.push_back(e);
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("cogddn_near_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  StepRecord out;
+  {
+    auto store = KbStore::open((dir / "kb.sqlite").string());
+    EXPECT_TRUE(store.ok());
+    auto inserted = (*store)->insert_batch(stops);
+    EXPECT_TRUE(inserted.ok());
+    if (ids && inserted.ok()) *ids = *inserted;
+    auto snapshot = KbSnapshot::load(**store);
+    EXPECT_TRUE(snapshot.ok());
+    CogDdnAgent agent = mug_agent(*snapshot);
+    agent.reset("I want a hot drink", 1);
+    FakeEnvironment env(d.scene);
+    env.reset(d.done.pose);
+    out = agent.decide(env.observe());
+  }
+  fs::remove_all(dir);
+  return out;
+}
+
+TEST(CalibratedStopping, LearnsFromStopsAtAnyCategoryWhereToStop) {
+  const OpenDone d = open_done();
+  ASSERT_EQ(d.done.action, Action::Done);
+  ASSERT_GT(d.stop.situation.target_distance_m, 0.7) << "the Done must leave room for a step";
+  // Failed stops at this distance and succeeded ones a step nearer (other categories, the
+  // same perception): the agent steps closer first and names the entries.
+  std::vector<int64_t> ids;
+  const StepRecord closer = meet_done_after(d, 3, 3, &ids);
+  EXPECT_EQ(closer.action, Action::MoveAhead) << closer.thought.reasoning;
+  EXPECT_EQ(closer.process, StepProcess::ExploitKb);
+  const std::string& why = closer.thought.reasoning;
+  EXPECT_NE(why.find("succeeded in 0 of 3"), std::string::npos) << why;
+  EXPECT_NE(why.find("one step nearer"), std::string::npos) << why;
+  EXPECT_NE(why.find("in 3 of 3"), std::string::npos) << why;
+  for (int64_t id : ids)
+    EXPECT_NE(std::find(closer.kb_consulted.begin(), closer.kb_consulted.end(), id),
+              closer.kb_consulted.end());
+  // Too few failures here, or nothing learned about stopping nearer: the Done stands.
+  EXPECT_EQ(meet_done_after(d, 2, 3).action, Action::Done);
+  EXPECT_EQ(meet_done_after(d, 3, 0).action, Action::Done);
+}
+
 TEST(ContextPrior, LiftsLandmarksSeenWhereAGoalWasFound) {
   ContextPrior prior;
   auto find = [&](int64_t id, const std::string& goal, std::vector<std::string> context) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "core/kb/context_prior.h"
 #include "core/kb/kb_reader.h"
@@ -85,6 +86,27 @@ std::vector<StepRecord> drive_to_done(Agent& agent, Environment& env) {
   return out;
 }
 
+// One episode from the origin to a Done in `scene`, its outcome reported as `succeeded`: the
+// Done and the stop entry the analytic process wrote for it.
+struct OneStop {
+  StepRecord done;
+  KbEntry stop;
+};
+std::optional<OneStop> stop_once(const SyntheticScene& scene, bool succeeded) {
+  FakeEnvironment env(scene);
+  env.reset({{0, 0}, 0, 0});
+  CogDdnAgent agent = mug_agent({});
+  agent.reset("I want a hot drink", 1);
+  const auto records = drive_to_done(agent, env);
+  EXPECT_FALSE(records.empty());
+  if (records.empty()) return std::nullopt;
+  agent.observe_outcome({true, succeeded});
+  const std::vector<KbEntry> entries = agent.take_experiences();
+  EXPECT_EQ(entries.size(), 1u);
+  if (entries.size() != 1) return std::nullopt;
+  return OneStop{records.back(), entries[0]};
+}
+
 // `episodes` identical episodes toward a mug, each Done's outcome reported as `succeeded`;
 // their stop entries go into a fresh store, and a fresh agent meets the pose of that Done
 // again.
@@ -101,22 +123,13 @@ Replayed stop_then_meet_again(bool succeeded, int episodes) {
   Replayed out;
   std::vector<KbEntry> written;
   for (int i = 0; i < episodes; ++i) {
-    FakeEnvironment env(scene);
-    env.reset({{0, 0}, 0, 0});
-    CogDdnAgent agent = mug_agent({});
-    agent.reset("I want a hot drink", 1);
-    const auto records = drive_to_done(agent, env);
-    EXPECT_FALSE(records.empty());
-    if (records.empty()) return out;
-    out.first_done = records.back();
+    const std::optional<OneStop> one = stop_once(scene, succeeded);
+    if (!one) return out;
+    out.first_done = one->done;
     EXPECT_EQ(out.first_done.action, Action::Done);
-    agent.observe_outcome({true, succeeded});
-    const std::vector<KbEntry> entries = agent.take_experiences();
-    EXPECT_EQ(entries.size(), 1u);
-    if (entries.size() != 1) return out;
-    EXPECT_EQ(stop_outcome_of(entries[0]), succeeded);
-    EXPECT_EQ(entries[0].situation.target_categories, std::vector<std::string>{"Mug"});
-    written.push_back(entries[0]);
+    EXPECT_EQ(stop_outcome_of(one->stop), succeeded);
+    EXPECT_EQ(one->stop.situation.target_categories, std::vector<std::string>{"Mug"});
+    written.push_back(one->stop);
   }
 
   const fs::path dir = fs::temp_directory_path() / ("cogddn_stop_" + std::to_string(::getpid()));
@@ -225,18 +238,8 @@ struct OpenDone {
 OpenDone open_done() {
   OpenDone out;
   out.scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.0, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
-  FakeEnvironment env(out.scene);
-  env.reset({{0, 0}, 0, 0});
-  CogDdnAgent agent = mug_agent({});
-  agent.reset("I want a hot drink", 1);
-  const auto records = drive_to_done(agent, env);
-  EXPECT_FALSE(records.empty());
-  if (records.empty()) return out;
-  out.done = records.back();
-  agent.observe_outcome({true, false});
-  const std::vector<KbEntry> written = agent.take_experiences();
-  EXPECT_EQ(written.size(), 1u);
-  if (!written.empty()) out.stop = written[0];
+  if (const std::optional<OneStop> one = stop_once(out.scene, false))
+    out.done = one->done, out.stop = one->stop;
   return out;
 }
 

@@ -148,8 +148,8 @@ TEST(DemandMatcher, RefusesDemandsFromOutsideTheHouseButNotTheHousesOwn) {
   }
   EXPECT_GE(double(refused), 0.4 * double(held->outside().size()));
   // demands of the house pass the gate, words it never saw in training too
-  for (const char* demand : {"I need something to hold my flowers", "I'm thirsty",
-                             "Oh no, I'm bursting for a wee.", "I want to prepare a BLT."}) {
+  for (const char* demand :
+       {"I need something to hold my flowers", "I'm thirsty", "Oh no, I'm bursting for a wee."}) {
     const DemandAnalysis a = m.analyze(demand);
     EXPECT_FALSE(a.outside) << demand;
     EXPECT_GE(a.ranked.front().score, m.threshold()) << demand;

@@ -63,13 +63,41 @@ using test::FakeEnvironment;
 using test::SceneBox;
 using test::SyntheticScene;
 
-CogDdnAgent mug_agent(KbReader kb) {
+CogDdnAgent mug_agent(KbReader kb, bool exploration_prior = false) {
   auto m = shared_matcher("");
   EXPECT_TRUE(m.ok());
   CogDdnSpec spec;
   spec.perception.mode = PerceptionSpec::Mode::Oracle;
   spec.oracle_categories = std::vector<std::string>{"Mug"};
+  spec.exploration_prior = exploration_prior;
   return CogDdnAgent(spec, std::make_shared<BuiltinReasoner>(*m), std::move(kb));
+}
+
+// Entries inserted into a fresh store (which assigns their ids) and frozen as an evaluation
+// freezes its knowledge base; the store's file is gone again when this returns.
+struct Frozen {
+  KbSnapshot snapshot;
+  std::vector<int64_t> ids;
+};
+Frozen store_and_freeze(const std::vector<KbEntry>& entries) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("cogddn_stops_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Frozen out;
+  {
+    auto store = KbStore::open((dir / "kb.sqlite").string());
+    EXPECT_TRUE(store.ok());
+    if (!store.ok()) return out;
+    auto ids = (*store)->insert_batch(entries);
+    EXPECT_TRUE(ids.ok());
+    if (ids.ok()) out.ids = *ids;
+    auto snapshot = KbSnapshot::load(**store);
+    EXPECT_TRUE(snapshot.ok());
+    if (snapshot.ok()) out.snapshot = *snapshot;
+  }
+  fs::remove_all(dir);
+  return out;
 }
 
 // Decides and acts until Done; the records.
@@ -117,7 +145,6 @@ struct Replayed {
   std::vector<KbEntry> written;
 };
 Replayed stop_then_meet_again(bool succeeded, int episodes) {
-  namespace fs = std::filesystem;
   SyntheticScene scene;
   scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.3, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
   Replayed out;
@@ -132,23 +159,14 @@ Replayed stop_then_meet_again(bool succeeded, int episodes) {
     written.push_back(one->stop);
   }
 
-  const fs::path dir = fs::temp_directory_path() / ("cogddn_stop_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  auto store = KbStore::open((dir / "kb.sqlite").string());
-  EXPECT_TRUE(store.ok());
-  auto ids = (*store)->insert_batch(written);
-  EXPECT_TRUE(ids.ok());
-  out.entry_ids = *ids;
+  const Frozen kb = store_and_freeze(written);
+  out.entry_ids = kb.ids;
   out.written = written;
-  auto snapshot = KbSnapshot::load(**store);
-  EXPECT_TRUE(snapshot.ok());
-  CogDdnAgent wiser = mug_agent(*snapshot);
+  CogDdnAgent wiser = mug_agent(kb.snapshot);
   wiser.reset("I want a hot drink", 1);
   FakeEnvironment again(scene);
   again.reset(out.first_done.pose);
   out.again = wiser.decide(again.observe());
-  fs::remove_all(dir);
   return out;
 }
 
@@ -257,27 +275,13 @@ StepRecord meet_done_after(const OpenDone& d, int failed_here, int succeeded_nea
     e.tags = {kStopTag, nearer ? kStopSucceededTag : kStopFailedTag, stop_score_tag(1.0)};
     stops.push_back(e);
   }
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("cogddn_near_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  StepRecord out;
-  {
-    auto store = KbStore::open((dir / "kb.sqlite").string());
-    EXPECT_TRUE(store.ok());
-    auto inserted = (*store)->insert_batch(stops);
-    EXPECT_TRUE(inserted.ok());
-    if (ids && inserted.ok()) *ids = *inserted;
-    auto snapshot = KbSnapshot::load(**store);
-    EXPECT_TRUE(snapshot.ok());
-    CogDdnAgent agent = mug_agent(*snapshot);
-    agent.reset("I want a hot drink", 1);
-    FakeEnvironment env(d.scene);
-    env.reset(d.done.pose);
-    out = agent.decide(env.observe());
-  }
-  fs::remove_all(dir);
-  return out;
+  const Frozen kb = store_and_freeze(stops);
+  if (ids) *ids = kb.ids;
+  CogDdnAgent agent = mug_agent(kb.snapshot);
+  agent.reset("I want a hot drink", 1);
+  FakeEnvironment env(d.scene);
+  env.reset(d.done.pose);
+  return agent.decide(env.observe());
 }
 
 TEST(CalibratedStopping, LearnsFromStopsAtAnyCategoryWhereToStop) {
@@ -343,24 +347,10 @@ TEST(ExplorationPrior, HeadsForALandmarkWhereTheGoalWasFoundAndSaysWhy) {
     elsewhere.tags.push_back(context_tag("Bed"));
     finds.push_back(elsewhere);
   }
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("cogddn_prior_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  auto store = KbStore::open((dir / "kb.sqlite").string());
-  ASSERT_TRUE(store.ok());
-  auto ids = (*store)->insert_batch(finds);
-  ASSERT_TRUE(ids.ok());
-  auto snapshot = KbSnapshot::load(**store);
-  ASSERT_TRUE(snapshot.ok());
+  const Frozen kb = store_and_freeze(finds);
+  ASSERT_EQ(kb.ids.size(), finds.size());
   auto plan_with = [&](bool prior) {
-    auto m = shared_matcher("");
-    EXPECT_TRUE(m.ok());
-    CogDdnSpec spec;
-    spec.perception.mode = PerceptionSpec::Mode::Oracle;
-    spec.oracle_categories = std::vector<std::string>{"Mug"};
-    spec.exploration_prior = prior;
-    CogDdnAgent agent(spec, std::make_shared<BuiltinReasoner>(*m), *snapshot);
+    CogDdnAgent agent = mug_agent(kb.snapshot, prior);
     agent.reset("I want a hot drink", 1);
     FakeEnvironment env(scene);
     env.reset({{0, 0}, 0, 30});
@@ -372,13 +362,12 @@ TEST(ExplorationPrior, HeadsForALandmarkWhereTheGoalWasFoundAndSaysWhy) {
             std::string::npos)
       << with.thought.reasoning;
   for (int i = 0; i < 3; ++i)
-    EXPECT_NE(std::find(with.kb_consulted.begin(), with.kb_consulted.end(), (*ids)[size_t(i)]),
+    EXPECT_NE(std::find(with.kb_consulted.begin(), with.kb_consulted.end(), kb.ids[size_t(i)]),
               with.kb_consulted.end());
   ASSERT_FALSE(with.thought.decision.empty());
   EXPECT_EQ(with.thought.decision.front(), Action::RotateRight) << "the table is on the right";
   const StepRecord without = plan_with(false);
   EXPECT_EQ(without.thought.reasoning.find("past experiences"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Entry names and validation.
 #include "core/kb/entry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cogddn::core {
@@ -50,6 +51,18 @@ std::string decision_text(const std::vector<Action>& decision) {
     if (!out.empty()) out += ", ";
     out += action_name(a);
   }
+  return out;
+}
+
+std::string entry_ids_text(const std::vector<int64_t>& ids) {
+  std::string out;
+  const size_t shown = std::min<size_t>(ids.size(), 4);
+  for (size_t i = 0; i < shown; ++i)
+    out += (i == 0                                  ? ""
+            : i + 1 == shown && shown == ids.size() ? " and "
+                                                    : ", ") +
+           std::string("#") + std::to_string(ids[i]);
+  if (shown < ids.size()) out += ", ...";
   return out;
 }
 

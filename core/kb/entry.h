@@ -56,5 +56,7 @@ Status validate_kb_entry(const KbEntry& entry);
 
 // "MoveAhead, RotateLeft" for display.
 std::string decision_text(const std::vector<Action>& decision);
+// "#12, #40 and #41" for a Reasoning that names its entries (at most four shown, then "...").
+std::string entry_ids_text(const std::vector<int64_t>& ids);
 
 }  // namespace cogddn::core

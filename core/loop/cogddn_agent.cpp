@@ -366,19 +366,6 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
 
 namespace {
 
-// "#12, #40 and #41" (at most four shown).
-std::string entry_list(const std::vector<int64_t>& ids) {
-  std::string out;
-  const size_t shown = std::min<size_t>(ids.size(), 4);
-  for (size_t i = 0; i < shown; ++i)
-    out += (i == 0                                  ? ""
-            : i + 1 == shown && shown == ids.size() ? " and "
-                                                    : ", ") +
-           std::string("#") + std::to_string(ids[i]);
-  if (shown < ids.size()) out += ", ...";
-  return out;
-}
-
 std::string score_text(double score) {
   char text[16];
   std::snprintf(text, sizeof text, "%.2f", score);
@@ -401,7 +388,7 @@ void note_consulted(const std::vector<int64_t>& ids, size_t at_most, StepRecord&
 
 std::string stops_text(const StopEvidence& ev) {
   return std::to_string(ev.succeeded) + " of " + std::to_string(ev.count()) + " (" +
-         entry_list(ev.entries) + ")";
+         entry_ids_text(ev.entries) + ")";
 }
 
 }  // namespace
@@ -445,7 +432,7 @@ void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Dec
   const std::string past = std::to_string(ev.succeeded) + " of " + std::to_string(ev.count()) +
                            " past stops at a " + target.category + " seen like this (about " +
                            fixed1(target.distance_m) + " m, score " + score_text(target.score) +
-                           ": " + entry_list(ev.entries) + ")";
+                           ": " + entry_ids_text(ev.entries) + ")";
   if (ev.success_rate() >= spec_.stop_min_success) {
     d.thought.reasoning += " Stopping succeeded in " + past + ".";
     return;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/kb/entry.h"
 #include "core/reason/builtin/geometry_text.h"
 
 namespace cogddn::core {
@@ -103,13 +104,11 @@ bool approach_landmark(const ExploreContext& ctx, const ExploreParams& p, const 
   t.decision.insert(t.decision.end(), turn.begin(), turn.end());
   append(t.decision, Action::MoveAhead,
          std::clamp(int((near->distance_m - 1.2) / p.move_step_m), 1, p.max_moves));
-  std::string ids;
-  for (size_t i = 0; i < ev.entries.size(); ++i)
-    ids += (i ? ", #" : "#") + std::to_string(ev.entries[i]);
   t.reasoning = why + "In past experiences a " + ev.goal + " was found with a " + ev.landmark +
                 " in view (" + std::to_string(ev.together) + " of " +
-                std::to_string(ev.goal_finds) + " finds: " + ids + "), and a " + ev.landmark +
-                " is " + describe_bearing(near->bearing_deg) + ", so I go closer to look there.";
+                std::to_string(ev.goal_finds) + " finds: " + entry_ids_text(ev.entries) +
+                "), and a " + ev.landmark + " is " + describe_bearing(near->bearing_deg) +
+                ", so I go closer to look there.";
   return true;
 }
 

@@ -26,7 +26,8 @@ ContextPrior::ContextPrior(const std::vector<std::shared_ptr<const KbEntry>>& en
 }
 
 void ContextPrior::add(const KbEntry& e) {
-  if (stop_outcome_of(e) != true) return;
+  // A find is a Done that succeeded, once per episode: hindsight stops are not finds.
+  if (stop_outcome_of(e) != true || is_hindsight_stop(e)) return;
   const std::string& goal = e.situation.target_categories.front();
   Counts& c = by_perception_[e.situation.perception];
   ++c.finds;

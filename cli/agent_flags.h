@@ -40,7 +40,6 @@ struct AgentFlags {
   bool no_reflection = false;
   bool exploit_sequences = false;
   double stop_min_success = 0.3;
-  double stop_early_success = 0.85;
   bool exploration_prior = false;
   bool copy_reflection_across_houses = false;
   std::string matcher = "learned";

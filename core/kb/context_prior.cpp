@@ -26,8 +26,7 @@ ContextPrior::ContextPrior(const std::vector<std::shared_ptr<const KbEntry>>& en
 }
 
 void ContextPrior::add(const KbEntry& e) {
-  // A find is a Done that succeeded, once per episode: hindsight stops are not finds.
-  if (stop_outcome_of(e) != true || is_hindsight_stop(e)) return;
+  if (stop_outcome_of(e) != true) return;
   const std::string& goal = e.situation.target_categories.front();
   Counts& c = by_perception_[e.situation.perception];
   ++c.finds;

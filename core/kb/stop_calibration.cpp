@@ -44,10 +44,6 @@ std::optional<bool> stop_outcome_of(const KbEntry& e) {
   return std::nullopt;
 }
 
-bool is_hindsight_stop(const KbEntry& e) {
-  return has_tag(e, kStopHindsightTag);
-}
-
 StopCalibration::StopCalibration(const std::vector<std::shared_ptr<const KbEntry>>& entries) {
   for (const auto& e : entries)
     if (e) add(*e);
@@ -57,8 +53,7 @@ void StopCalibration::add(const KbEntry& e) {
   const std::optional<bool> outcome = stop_outcome_of(e);
   if (!outcome) return;
   stops_[{e.situation.perception, e.situation.target_categories.front()}].push_back(
-      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome,
-       e.source == KbSource::Expert});
+      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome});
   ++size_;
 }
 
@@ -69,7 +64,6 @@ StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) 
   std::vector<std::pair<double, const Stop*>> near;
   auto gather = [&](const std::vector<Stop>& stops) {
     for (const Stop& s : stops) {
-      if (q.agent_only && s.expert) continue;
       const double dd = std::abs(s.distance_m - q.distance_m);
       const double ds = std::abs(s.score - score);
       if (dd > p.distance_window_m + 1e-9 || ds > p.score_window + 1e-9) continue;

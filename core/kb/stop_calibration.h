@@ -5,10 +5,7 @@
 // process asks for the stops of the same category and perception at a similar distance and
 // score, and does not stop where they mostly failed; it also compares the stops of any
 // category here with those one step nearer, and steps closer where nearer paid
-// (docs/knowledge_base.md). After an episode the analytic process also writes hindsight stops:
-// for steps where it saw its target and walked on, whether a Done there would have succeeded
-// (tag "stop-hindsight"); they are stops the agent could have made, and the early stop reads
-// them.
+// (docs/knowledge_base.md).
 #pragma once
 
 #include <cstdint>
@@ -26,7 +23,6 @@ namespace cogddn::core {
 inline constexpr const char* kStopTag = "stop";
 inline constexpr const char* kStopSucceededTag = "stop-succeeded";
 inline constexpr const char* kStopFailedTag = "stop-failed";
-inline constexpr const char* kStopHindsightTag = "stop-hindsight";
 
 // "score:0.4": the detector's score floored to a tenth (1 for exact detections).
 std::string stop_score_tag(double score);
@@ -34,17 +30,12 @@ std::string stop_score_tag(double score);
 std::optional<double> stop_score_of(const KbEntry& entry);
 // Whether an entry is a stop entry, and how that stop went (nullopt: not a stop entry).
 std::optional<bool> stop_outcome_of(const KbEntry& entry);
-// A stop the agent did not make, judged after the episode: not a decision to copy.
-bool is_hindsight_stop(const KbEntry& entry);
 
 struct StopQuery {
   std::string category;    // "" = stops at any category
   std::string perception;  // Situation::perception
   double distance_m = 0;   // the agent's estimate
   double score = 1;
-  // Only the agent's own stops: the expert's are chosen knowing where the goal is, so they
-  // all succeed and say nothing of the risk of stopping on an estimate.
-  bool agent_only = false;
 };
 
 struct StopEvidence {
@@ -75,7 +66,6 @@ class StopCalibration {
     int64_t id;
     double distance_m, score;
     bool succeeded;
-    bool expert;
   };
   std::map<std::pair<std::string, std::string>, std::vector<Stop>> stops_;  // perception, cat
   size_t size_ = 0;

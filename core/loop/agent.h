@@ -29,9 +29,6 @@ ObservationAccess access_for(const PerceptionSpec& perception);
 struct EpisodeFeedback {
   bool called_done = false;
   bool succeeded = false;  // NSR's indicator: a goal within reach and in view at Done
-  // By step: whether a Done there would have succeeded (the evaluator's hindsight, from
-  // GoalTrail; empty where the run cannot score it).
-  std::vector<bool> done_would_succeed;
 };
 
 class Agent {

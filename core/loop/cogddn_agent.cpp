@@ -13,13 +13,6 @@
 
 namespace cogddn::core {
 
-namespace {
-// Targets this near are stops the agent could make (the metric's reach is 1.5 m; the
-// detector's estimates err by a few tenths): hindsight stops and the early stop look no
-// farther.
-constexpr double kHindsightRangeM = 2.0;
-}  // namespace
-
 const char* memory_mode_name(MemoryMode m) {
   return m == MemoryMode::Map ? "map" : "short";
 }
@@ -64,7 +57,6 @@ void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
   last_.reset();
   pending_hindrance_.reset();
   stop_.reset();
-  approach_.clear();
   rejected_tracks_.clear();
 }
 
@@ -182,23 +174,8 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     if (target)
       stop_ = StopMoment{make_situation(KbProcess::Exploit, fs, obs.pose, target, obstacle_flag_,
                                         perception_input_),
-                         d.thought.selected_box,
-                         target->score,
-                         obs.step,
-                         context_categories(dets, target->category),
-                         obs.pose.position};
-  } else if (d.action && target && target->in_view && target->distance_m <= kHindsightRangeM &&
-             spec_.reflection &&
-             (approach_.empty() || distance(approach_.back().position, obs.pose.position) > 0.01)) {
-    // A stop the agent could have made here: after the episode it learns how it would have
-    // gone. One per place: turning on the spot is one chance, not several.
-    approach_.push_back({make_situation(KbProcess::Exploit, fs, obs.pose, target, obstacle_flag_,
-                                        perception_input_),
-                         target->box,
-                         target->score,
-                         obs.step,
-                         {},
-                         obs.pose.position});
+                         d.thought.selected_box, target->score, obs.step,
+                         context_categories(dets, target->category)};
   }
   rec.queue.assign(correction_.empty() ? plan_.begin() : correction_.begin(),
                    correction_.empty() ? plan_.end() : correction_.end());
@@ -335,12 +312,9 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
                   map(),   examples, spec_.exploit_single_action};
   d.thought = reasoner_->exploit(in);
   rec.process = d.thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
-  const bool kb_stops = kb_use_allows(spec_.kb_use, KbProcess::Exploit);
   if (!d.thought.decision.empty() && d.thought.decision.front() == Action::Done &&
-      spec_.stop_min_success > 0 && kb_stops)
+      spec_.stop_min_success > 0 && kb_use_allows(spec_.kb_use, KbProcess::Exploit))
     check_stop(view, target, d, rec);
-  else if (!d.thought.decision.empty() && kb_stops && stop_early_pays(target, d, rec))
-    return d;
   if (!d.rejected_target.empty()) return d;
   if (!d.thought.decision.empty()) {
     d.action = d.thought.decision.front();
@@ -419,28 +393,6 @@ std::string stops_text(const StopEvidence& ev) {
 
 }  // namespace
 
-bool CogDdnAgent::stop_early_pays(const TargetEstimate& target, Decision& d,
-                                  StepRecord& rec) const {
-  if (spec_.stop_early_success <= 0 || !target.in_view || !target.box ||
-      target.distance_m > kHindsightRangeM)
-    return false;
-  StopQuery q{"", perception_input_, target.distance_m, target.score};
-  q.agent_only = true;
-  const StopEvidence ev = kb_->stops().evidence(q, kStopDistanceWindow);
-  if (ev.count() < spec_.stop_early_min_stops || ev.success_rate() < spec_.stop_early_success)
-    return false;
-  note_consulted(ev.entries, kPooledShown, rec);
-  rec.process = StepProcess::ExploitKb;
-  d.thought.reasoning = "My own past stops at anything seen like this (about " +
-                        fixed1(target.distance_m) + " m, score " + score_text(target.score) +
-                        ") succeeded in " + stops_text(ev) +
-                        ", so I stop here rather than walk on: every step past reach costs path.";
-  d.thought.decision = {Action::Done};
-  d.thought.selected_box = target.box;
-  d.action = Action::Done;
-  return true;
-}
-
 bool CogDdnAgent::step_closer_pays(const TargetEstimate& target, Decision& d,
                                    StepRecord& rec) const {
   if (spec_.stop_closer_gain <= 0) return false;
@@ -514,8 +466,7 @@ std::vector<KbMatch> CogDdnAgent::consult_kb(KbProcess process, const Situation&
   std::vector<KbMatch> examples;
   for (KbMatch& m : kb_->nearest(s, fetch)) {
     if (int(examples.size()) == spec_.kb_neighbours) break;
-    // Hindsight stops record a Done not made: calibration data, not a decision to copy.
-    if (!transfers_to(*m.entry, spec_.house, across) || is_hindsight_stop(*m.entry)) continue;
+    if (!transfers_to(*m.entry, spec_.house, across)) continue;
     rec.kb_consulted.push_back(m.entry->id);
     examples.push_back(std::move(m));
   }
@@ -552,51 +503,32 @@ void CogDdnAgent::observe_manual(const Observation&, Action action, const ActRes
   hindrance_.acknowledge();
 }
 
-KbEntry CogDdnAgent::stop_entry(const StopMoment& m, bool succeeded, bool hindsight) const {
-  const Situation& s = m.situation;
+void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
+  if (!spec_.reflection || !f.called_done || !stop_ || !kb_) return;
+  // System II after the episode: how the stop went is an experience of its own.
+  const Situation& s = stop_->situation;
   const std::string& category = s.target_categories.front();
   KbEntry e;
   e.source = KbSource::Reflection;
   e.demand = demand_;
   e.situation = s;
-  e.done_box = m.box;
+  e.done_box = stop_->box;
   e.decision = {Action::Done};
-  const std::string seen = category + " " + describe_distance(s.target_distance_m) + " away, " +
-                           describe_bearing(s.target_bearing_deg) + " (detector score " +
-                           score_text(m.score) + ")";
-  if (hindsight) {
-    e.description = "I saw the " + seen + " and walked on.";
-    e.reasoning = succeeded ? "In hindsight a Done there would have succeeded: a goal was within "
-                              "reach and in view, and every step on cost path."
-                            : "In hindsight a Done there would have failed: nothing within reach "
-                              "and in view satisfied the demand.";
-  } else {
-    e.description = "I stopped at the " + seen + ".";
-    e.reasoning = succeeded ? "Stopping there succeeded: a goal was within reach and in view."
+  e.description = "I stopped at the " + category + " " + describe_distance(s.target_distance_m) +
+                  " away, " + describe_bearing(s.target_bearing_deg) + " (detector score " +
+                  score_text(stop_->score) + ").";
+  e.reasoning = f.succeeded ? "Stopping there succeeded: a goal was within reach and in view."
                             : "Stopping there failed: nothing within reach and in view satisfied "
                               "the demand. Where a " +
                                   category + " looks like this I get closer or look on.";
-  }
-  e.tags = {kStopTag, succeeded ? kStopSucceededTag : kStopFailedTag, stop_score_tag(m.score),
-            "exploit"};
-  if (hindsight) e.tags.push_back(kStopHindsightTag);
-  for (const std::string& c : m.context) e.tags.push_back(context_tag(c));
+  e.tags = {kStopTag, f.succeeded ? kStopSucceededTag : kStopFailedTag,
+            stop_score_tag(stop_->score), "exploit"};
+  for (const std::string& c : stop_->context) e.tags.push_back(context_tag(c));
   if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
   e.episode_id = spec_.episode_id;
-  e.step = m.step;
-  return e;
-}
-
-void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
-  if (!spec_.reflection || !kb_) return;
-  // System II after the episode: how the stop went is an experience of its own, and so is
-  // each stop it could have made on the way (when the run can say how they would have gone).
-  if (f.called_done && stop_) kb_->add(stop_entry(*stop_, f.succeeded, false));
-  for (const StopMoment& m : approach_)
-    if (m.step >= 0 && size_t(m.step) < f.done_would_succeed.size())
-      kb_->add(stop_entry(m, f.done_would_succeed[size_t(m.step)], true));
+  e.step = stop_->step;
+  kb_->add(std::move(e));
   stop_.reset();
-  approach_.clear();
 }
 
 std::vector<KbEntry> CogDdnAgent::take_experiences() {

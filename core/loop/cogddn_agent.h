@@ -52,13 +52,6 @@ struct CogDdnSpec {
   // times: the distance to stop at, learned from outcomes (chosen on training rounds).
   double stop_closer_gain = 0.1;
   int stop_closer_failures = 3;
-  // The early stop: Done on a target in view before the policy's reach where the agent's own
-  // past stops like it (any category, same perception, about as far and as confident; the
-  // hindsight stops included) succeeded at least this often, over stop_early_min_stops or
-  // more; 0 = off. SPL counts every step past the 1.5 m the metric allows (chosen on training
-  // rounds, docs/knowledge_base.md).
-  double stop_early_success = 0.85;
-  int stop_early_min_stops = 8;
   // Reflection entries from other houses decide on the fast path too (kb/transfer.h).
   bool copy_reflection_across_houses = false;
   // The exploration prior (with --kb-use exploit or all): head for a landmark in view where
@@ -113,7 +106,6 @@ class CogDdnAgent : public Agent {
     double score = 1;
     int step = 0;
     std::vector<std::string> context;  // the other categories in view
-    Vec2 position;                     // where the agent stood
   };
   // The state a decision was made in, kept for reflection.
   struct Snapshot {
@@ -155,12 +147,6 @@ class CogDdnAgent : public Agent {
   // The learned stopping distance: true (and `d` a step closer) where past stops one step
   // nearer succeeded clearly more often than those like this one.
   bool step_closer_pays(const TargetEstimate& target, Decision& d, StepRecord& rec) const;
-  // The early stop: true (and `d` a Done) where the agent's own past stops like this one
-  // mostly succeeded, though the policy would walk on.
-  bool stop_early_pays(const TargetEstimate& target, Decision& d, StepRecord& rec) const;
-  // The stop entry the analytic process writes for `m`: a Done made, or (hindsight) one that
-  // was not.
-  KbEntry stop_entry(const StopMoment& m, bool succeeded, bool hindsight) const;
   // The nearest experiences for `process` when --kb-use allows it, noted in the record.
   std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
   // The corrected experience reflection stores for the snapshot before hindrance `h`.
@@ -193,7 +179,6 @@ class CogDdnAgent : public Agent {
   std::optional<Snapshot> last_;
   std::optional<Hindrance> pending_hindrance_;
   std::optional<StopMoment> stop_;
-  std::vector<StopMoment> approach_;    // targets in view and near that the agent walked on from
   std::set<uint32_t> rejected_tracks_;  // targets calibrated stopping refused
 };
 

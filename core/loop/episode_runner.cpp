@@ -45,7 +45,7 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.spec = spec;
   EpisodeStepper stepper(env, agent, spec, episode_seed);
   stepper.reset();
-  GoalTrail trail(oracle.objects_of(spec.goal_categories), env.agent_spec().success_distance_m);
+  GoalTrail trail(oracle.objects_of(spec.goal_categories));
   while (!stepper.over()) {
     // The frame the step decides on, before stepping replaces it.
     const std::shared_ptr<const Frame> frame = stepper.current().frame;
@@ -73,8 +73,7 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.cause = failure_cause(failure_reason_name(out.failure), trail, done_record,
                             spec.goal_categories, out.score.nearest_goal_m);
   out.goal_seen_step = trail.first_seen_step();
-  agent.observe_outcome(
-      {out.end.called_done, out.score.navigation_success, trail.done_would_succeed()});
+  agent.observe_outcome({out.end.called_done, out.score.navigation_success});
   out.experiences = agent.take_experiences();
   out.wall_ms = ms_since(t_start);
   return out;

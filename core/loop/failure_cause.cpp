@@ -21,15 +21,10 @@ constexpr double kSameObjectIou = 0.3;
 void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
   for (const GoalObject& g : goals_)
     closest_m_ = std::min(closest_m_, distance(record.pose.position, g.center.xz()));
-  if (record.step >= 0 && size_t(record.step) >= done_would_succeed_.size())
-    done_would_succeed_.resize(size_t(record.step) + 1, false);
   if (!frame || goals_.empty()) return;
   const std::vector<GoalPixels> in_view = goal_pixels(*frame, goals_);
   bool seen = false, detected = false, targeted = false;
   for (size_t i = 0; i < goals_.size(); ++i) {
-    if (record.step >= 0 && in_view[i].pixels > 0 &&
-        distance(record.pose.position, goals_[i].center.xz()) <= success_m_)
-      done_would_succeed_[size_t(record.step)] = true;
     if (in_view[i].pixels < kGoalSeenPixels) continue;
     seen = true;
     for (size_t d = 0; d < record.detections.size(); ++d) {

@@ -19,8 +19,7 @@ inline constexpr long kGoalSeenPixels = 50;
 // What an episode showed of its goals, accumulated step by step.
 class GoalTrail {
  public:
-  explicit GoalTrail(std::vector<GoalObject> goals, double success_distance_m = 1.5)
-      : goals_(std::move(goals)), success_m_(success_distance_m) {}
+  explicit GoalTrail(std::vector<GoalObject> goals) : goals_(std::move(goals)) {}
   // Step `record` decided on `frame` (the full frame, ids included).
   void observe(const Frame* frame, const StepRecord& record);
 
@@ -30,14 +29,9 @@ class GoalTrail {
   double closest_m() const { return closest_m_; }              // nearest to a goal centre
   // The box selected with Done covered a goal object in view.
   bool done_on_goal() const { return done_on_goal_; }
-  // By step: a Done there would have passed NSR's test (a goal within reach with pixels in
-  // that frame), as metrics.h scores it. What the analytic process learns in hindsight.
-  const std::vector<bool>& done_would_succeed() const { return done_would_succeed_; }
 
  private:
   std::vector<GoalObject> goals_;
-  double success_m_;
-  std::vector<bool> done_would_succeed_;
   int first_seen_ = -1, first_detected_ = -1, first_targeted_ = -1;
   double closest_m_ = 1e9;
   bool done_on_goal_ = false;

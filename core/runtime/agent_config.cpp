@@ -15,7 +15,6 @@ Json agent_config_to_json(const AgentConfig& c) {
             {"reflection", c.reflection},
             {"exploit_single_action", c.exploit_single_action},
             {"stop_min_success", c.stop_min_success},
-            {"stop_early_success", c.stop_early_success},
             {"exploration_prior", c.exploration_prior},
             {"copy_reflection_across_houses", c.copy_reflection_across_houses},
             {"matcher", c.oracle_matcher ? "oracle" : "learned"},
@@ -78,7 +77,6 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto v = j.get("reflection")) c.reflection = v->boolean();
     if (auto v = j.get("exploit_single_action")) c.exploit_single_action = v->boolean();
     if (auto v = j.get("stop_min_success")) c.stop_min_success = v->number_in(0, 1);
-    if (auto v = j.get("stop_early_success")) c.stop_early_success = v->number_in(0, 1);
     if (auto v = j.get("exploration_prior")) c.exploration_prior = v->boolean();
     if (auto v = j.get("copy_reflection_across_houses"))
       c.copy_reflection_across_houses = v->boolean();

@@ -23,7 +23,6 @@ struct AgentConfig {
   bool reflection = true;
   bool exploit_single_action = true;
   double stop_min_success = 0.3;               // calibrated stopping (cogddn_agent.h); 0 = off
-  double stop_early_success = 0.85;            // the early stop (cogddn_agent.h); 0 = off
   bool exploration_prior = false;              // the learned exploration prior (cogddn_agent.h)
   bool copy_reflection_across_houses = false;  // kb/transfer.h
   bool oracle_matcher = false;                 // --matcher oracle

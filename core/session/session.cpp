@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "core/loop/failure_cause.h"
-
 namespace cogddn::core {
 
 namespace {
@@ -207,19 +205,9 @@ void Session::finish_if_over() {
     }
   }
   if (ended) {
-    // The analytic process learns how a Done went (stop entries), and where one would have
-    // gone how (hindsight), when the run can score it.
-    if (oracle_) {
-      GoalTrail trail(oracle_->objects_of(spec().goal_categories),
-                      env_->agent_spec().success_distance_m);
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        for (const StepRecord& r : records_) trail.observe(r.frame.get(), r);
-      }
-      const bool done = progress_.called_done;
-      agent_->observe_outcome(
-          {done, done && status().score.navigation_success, trail.done_would_succeed()});
-    }
+    // The analytic process learns how a Done went (stop entries) when the run can score it.
+    if (oracle_ && progress_.called_done)
+      agent_->observe_outcome({true, status().score.navigation_success});
     hand_over_experiences();
     notify({SessionEvent::Kind::EpisodeEnded, 0});
   }

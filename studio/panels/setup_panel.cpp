@@ -90,9 +90,6 @@ void draw_setup_panel(ViewModel& vm) {
   const double stop_lo = 0, stop_hi = 1;
   ImGui::SliderScalar("stop min success", ImGuiDataType_Double, &a.stop_min_success, &stop_lo,
                       &stop_hi, "%.2f");
-  // The early stop: Done before reach where the agent's own stops like it mostly succeeded.
-  ImGui::SliderScalar("stop early success", ImGuiDataType_Double, &a.stop_early_success, &stop_lo,
-                      &stop_hi, "%.2f");
   ImGui::InputInt("max steps", &s.max_steps);
   ImGui::PopItemWidth();
 

@@ -87,23 +87,6 @@ TEST(FailureCause, SeparatesCoverageFromPerceptionFromMatching) {
   EXPECT_EQ(failure_cause("", targeted, nullptr, kGoals, 1.0), "");
 }
 
-TEST(GoalTrail, SaysWhereADoneWouldHaveSucceeded) {
-  // The mug's centre is at x = 2: within the metric's 1.5 m from x = 1, not from x = 0; and
-  // a Done needs its pixels in that frame, however few.
-  GoalTrail trail = mug_trail();
-  auto at = [](int step, double x) {
-    StepRecord r = step_with(step, {}, false);
-    r.pose.position = {x, 0};
-    return r;
-  };
-  trail.observe(frame_with_goal(kMugBox).get(), at(0, 0.0));       // in view, too far
-  trail.observe(frame_with_goal(kMugBox).get(), at(1, 1.0));       // in view, within reach
-  trail.observe(frame_with_goal({0, 0, 0, 0}).get(), at(2, 1.0));  // within reach, not in view
-  trail.observe(frame_with_goal({0, 0, 2, 2}).get(), at(3, 1.0));  // 4 pixels are enough
-  trail.observe(nullptr, at(4, 1.0));                              // no frame: unknown, false
-  EXPECT_EQ(trail.done_would_succeed(), (std::vector<bool>{false, true, false, true, false}));
-}
-
 TEST(FailureCause, SaysWhatAWrongDoneStoppedAt) {
   auto done_on = [](Detection d, const std::shared_ptr<Frame>& frame, GoalTrail& trail) {
     StepRecord r = step_with(9, {d}, true);

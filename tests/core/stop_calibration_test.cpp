@@ -1,6 +1,5 @@
-// Calibrated stopping: the stop entries the analytic process writes after a Done (and, in
-// hindsight, for the stops it did not make), and the fast process's Done that they keep, turn
-// into a step closer, or refuse, or make sooner.
+// Calibrated stopping: the stop entries the analytic process writes after a Done, and the
+// fast process's Done that they keep, turn into a step closer, or refuse.
 #include "core/kb/stop_calibration.h"
 
 #include <gtest/gtest.h>
@@ -129,7 +128,7 @@ std::optional<OneStop> stop_once(const SyntheticScene& scene, bool succeeded) {
   const auto records = drive_to_done(agent, env);
   EXPECT_FALSE(records.empty());
   if (records.empty()) return std::nullopt;
-  agent.observe_outcome({true, succeeded, {}});
+  agent.observe_outcome({true, succeeded});
   const std::vector<KbEntry> entries = agent.take_experiences();
   EXPECT_EQ(entries.size(), 1u);
   if (entries.size() != 1) return std::nullopt;
@@ -305,124 +304,6 @@ TEST(CalibratedStopping, LearnsFromStopsAtAnyCategoryWhereToStop) {
   // Too few failures here, or nothing learned about stopping nearer: the Done stands.
   EXPECT_EQ(meet_done_after(d, 2, 3).action, Action::Done);
   EXPECT_EQ(meet_done_after(d, 3, 0).action, Action::Done);
-}
-
-// An approach from the origin to a Done at a mug 3 m straight ahead, and afterwards the
-// evaluator's hindsight: a Done at a step would have succeeded where `succeeds` says so of
-// the agent's distance to the mug then. The records and what the analytic process wrote.
-struct Approach {
-  SyntheticScene scene;
-  std::vector<StepRecord> records;
-  std::vector<KbEntry> written;
-};
-Approach approach_once(bool (*succeeds)(double distance_m)) {
-  Approach out;
-  out.scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.0, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
-  FakeEnvironment env(out.scene);
-  env.reset({{0, 0}, 0, 0});
-  CogDdnAgent agent = mug_agent({});
-  agent.reset("I want a hot drink", 1);
-  out.records = drive_to_done(agent, env);
-  std::vector<bool> hindsight;
-  for (const StepRecord& r : out.records) {
-    if (size_t(r.step) >= hindsight.size()) hindsight.resize(size_t(r.step) + 1);
-    hindsight[size_t(r.step)] = succeeds(distance(r.pose.position, {0.0, 3.0}));
-  }
-  agent.observe_outcome({true, true, hindsight});
-  out.written = agent.take_experiences();
-  return out;
-}
-
-bool within_reach(double d) { return d <= 1.5; }
-
-TEST(HindsightStops, EveryNearTargetTheAgentWalkedOnFromIsJudgedAfterTheEpisode) {
-  const Approach a = approach_once(within_reach);
-  ASSERT_FALSE(a.records.empty());
-  ASSERT_EQ(a.records.back().action, Action::Done);
-  int real = 0, succeeded = 0, failed = 0;
-  for (const KbEntry& e : a.written) {
-    ASSERT_TRUE(stop_outcome_of(e).has_value());
-    if (!is_hindsight_stop(e)) {
-      ++real;
-      EXPECT_EQ(e.step, a.records.back().step);
-      continue;
-    }
-    const StepRecord& r = a.records.at(size_t(e.step));
-    EXPECT_NE(r.action, Action::Done);
-    EXPECT_LE(e.situation.target_distance_m, 2.0);
-    EXPECT_EQ(stop_outcome_of(e), within_reach(distance(r.pose.position, {0.0, 3.0})));
-    EXPECT_EQ(e.decision, std::vector<Action>{Action::Done});
-    EXPECT_NE(e.reasoning.find("In hindsight a Done there would have"), std::string::npos);
-    (*stop_outcome_of(e) ? succeeded : failed)++;
-  }
-  EXPECT_EQ(real, 1);
-  EXPECT_GE(succeeded, 1);
-  EXPECT_GE(failed, 1);
-  // Without the evaluator's hindsight (a run that cannot score) only the Done is judged.
-  CogDdnAgent agent = mug_agent({});
-  agent.reset("I want a hot drink", 1);
-  FakeEnvironment env(a.scene);
-  env.reset({{0, 0}, 0, 0});
-  drive_to_done(agent, env);
-  agent.observe_outcome({true, true, {}});
-  EXPECT_EQ(agent.take_experiences().size(), 1u);
-}
-
-// The approach's first step whose hindsight stop succeeded, met again by an agent that
-// knows `entries`.
-StepRecord meet_first_reachable_step(const Approach& a, const std::vector<KbEntry>& entries,
-                                     std::vector<int64_t>* ids = nullptr) {
-  const KbEntry* first = nullptr;
-  for (const KbEntry& e : a.written)
-    if (is_hindsight_stop(e) && stop_outcome_of(e) == true && (!first || e.step < first->step))
-      first = &e;
-  EXPECT_TRUE(first);
-  if (!first) return {};
-  const Frozen kb = store_and_freeze(entries);
-  if (ids) *ids = kb.ids;
-  CogDdnAgent agent = mug_agent(kb.snapshot);
-  agent.reset("I want a hot drink", 1);
-  FakeEnvironment env(a.scene);
-  env.reset(a.records.at(size_t(first->step)).pose);
-  return agent.decide(env.observe());
-}
-
-std::vector<KbEntry> repeated(const std::vector<KbEntry>& entries, int times) {
-  std::vector<KbEntry> out;
-  for (int i = 0; i < times; ++i) out.insert(out.end(), entries.begin(), entries.end());
-  return out;
-}
-
-TEST(EarlyStop, TheAgentsOwnHindsightStopsMakeItStopSoonerAndSaySo) {
-  const Approach a = approach_once(within_reach);
-  // Nothing learned: the policy walks on to its reach.
-  EXPECT_EQ(meet_first_reachable_step(a, {}).action, Action::MoveAhead);
-  // Eight such approaches: a Done there succeeded in all of them, so the agent stops there.
-  std::vector<int64_t> ids;
-  const StepRecord early = meet_first_reachable_step(a, repeated(a.written, 8), &ids);
-  ASSERT_EQ(early.action, Action::Done) << early.thought.reasoning;
-  EXPECT_EQ(early.process, StepProcess::ExploitKb);
-  EXPECT_TRUE(early.selected_box.has_value());
-  const std::string& why = early.thought.reasoning;
-  EXPECT_NE(why.find("My own past stops"), std::string::npos) << why;
-  EXPECT_NE(why.find("succeeded in 8 of 8"), std::string::npos) << why;
-  ASSERT_FALSE(early.kb_consulted.empty());
-  for (int64_t id : early.kb_consulted) {
-    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end());
-    EXPECT_NE(why.find("#" + std::to_string(id)), std::string::npos) << why;
-  }
-  // Seven are too few; stops that would have failed teach the opposite; and the expert's
-  // stops do not count, as it chose them knowing where the goal was.
-  EXPECT_EQ(meet_first_reachable_step(a, repeated(a.written, 7)).action, Action::MoveAhead);
-  std::vector<KbEntry> failed = repeated(a.written, 8);
-  for (KbEntry& e : failed)
-    if (is_hindsight_stop(e))
-      std::replace(e.tags.begin(), e.tags.end(), std::string(kStopSucceededTag),
-                   std::string(kStopFailedTag));
-  EXPECT_EQ(meet_first_reachable_step(a, failed).action, Action::MoveAhead);
-  std::vector<KbEntry> expert = repeated(a.written, 8);
-  for (KbEntry& e : expert) e.source = KbSource::Expert;
-  EXPECT_EQ(meet_first_reachable_step(a, expert).action, Action::MoveAhead);
 }
 
 TEST(ContextPrior, LiftsLandmarksSeenWhereAGoalWasFound) {

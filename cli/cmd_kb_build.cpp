@@ -6,6 +6,7 @@
 
 #include "cli/agent_flags.h"
 #include "cli/commands.h"
+#include "core/common/clock.h"
 #include "core/reason/openai/reasoner_factory.h"
 #include "sim/expert/expert_kb.h"
 
@@ -58,6 +59,7 @@ std::shared_ptr<core::ExpertAnnotator> make_annotator(const BuildOptions& o,
 }
 
 void build(const BuildOptions& o) {
+  const auto started = core::SteadyClock::now();
   sim::ExpertKbSpec spec;
   spec.episodes = o.episodes;
   spec.seed = o.seed;
@@ -90,11 +92,14 @@ void build(const BuildOptions& o) {
   auto report = sim::build_expert_kb(spec, **factory, **store, progress);
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError{report.error().message()};
+  // The whole command's time: loading meshes and the perception model comes before the
+  // trajectories.
   std::printf(
       "%d expert trajectories, %d entries written to %s (%d draws rejected as unsolvable), %.1f "
-      "s%s%s\n",
-      report->episodes, report->entries, o.kb.c_str(), report->rejected_draws, report->wall_s,
-      spec.frames_dir.empty() ? "" : "; frames in ", spec.frames_dir.c_str());
+      "s (%.1f s of it the trajectories)%s%s\n",
+      report->episodes, report->entries, o.kb.c_str(), report->rejected_draws,
+      core::ms_since(started) / 1000, report->wall_s, spec.frames_dir.empty() ? "" : "; frames in ",
+      spec.frames_dir.c_str());
   if (spec.annotator)
     std::printf(
         "annotator %s: %d entries written by the model, %d by the builtin annotator after a model "

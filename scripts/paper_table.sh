@@ -50,16 +50,7 @@ step() { printf '\n== %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
 
 # A folder that holds a finished evaluation needs nothing; one that holds a partial one is
 # continued with --resume; otherwise it is run afresh.
-eval_into() {
-  local out=$1; shift
-  if [ -f "$out/summary.json" ] && grep -q '"complete": true' "$out/summary.json"; then
-    echo "$out: done"
-    return
-  fi
-  local again=()
-  [ ${#resume[@]} -gt 0 ] && [ -f "$out/eval.json" ] && again=(--resume)
-  "$COGDDN" eval "$@" "${again[@]}" --out "$out"
-}
+source scripts/eval_into.sh
 
 step "how close DDN's val instructions are to train"
 python3 scripts/instruction_overlap.py --ddn "$DDN" --out "$RESULTS/instruction_overlap.json" >/dev/null

@@ -61,17 +61,12 @@ mkdir -p "$WORK" "$RESULTS"
 started=$(date +%s)
 step() { printf '\n== %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
 
-# A finished evaluation is kept, a partial one continued with --resume, else run afresh.
-eval_into() {
+# A finished evaluation is kept, a partial one continued with --resume, else run afresh;
+# every one with the study's agent and matcher.
+source scripts/eval_into.sh
+study_eval() {
   local out=$1; shift
-  if [ -f "$out/summary.json" ] && grep -q '"complete": true' "$out/summary.json"; then
-    echo "$out: done"
-    return
-  fi
-  local again=()
-  [ ${#resume[@]} -gt 0 ] && [ -f "$out/eval.json" ] && again=(--resume)
-  "$COGDDN" eval "$@" "${AGENT[@]}" "${MATCHER[@]}" --jobs "$JOBS" --quiet "${again[@]}" \
-    --out "$out"
+  eval_into "$out" "$@" "${AGENT[@]}" "${MATCHER[@]}" --jobs "$JOBS" --quiet
 }
 
 step "instruction splits: every fifth of DDN's sorted train instructions is the development split"
@@ -96,7 +91,7 @@ else
 fi
 
 step "before: $TEST_EPISODES test episodes with the expert base"
-eval_into "$WORK/test_0" "${TEST[@]}" --episodes "$TEST_EPISODES" --seed "$SEED" \
+study_eval "$WORK/test_0" "${TEST[@]}" --episodes "$TEST_EPISODES" --seed "$SEED" \
   --episodes-out "$WORK/test_episodes.json" --kb "$WORK/kb_0.sqlite" --label "before reflection"
 if [ -z "${DEV:-}" ]; then
   # Report against the episodes committed before the work was measured, or not at all.
@@ -111,16 +106,16 @@ fi
 
 for round in $(seq 1 "$ROUNDS"); do
   step "reflection round $round/$ROUNDS: $TRAIN_EPISODES episodes in $TRAIN_SCENES, then the test"
-  eval_into "$WORK/train_$round" --cells seen-seen --seen-scenes "$TRAIN_SCENES" \
+  study_eval "$WORK/train_$round" --cells seen-seen --seen-scenes "$TRAIN_SCENES" \
     --seen-instructions "$WORK/instructions_train.json" --episodes "$TRAIN_EPISODES" \
     --seed "$((SEED + round))" --kb "$WORK/kb_$((round - 1)).sqlite" --label "round $round"
   [ -f "$WORK/kb_$round.sqlite" ] || cp "$WORK/train_$round/kb.sqlite" "$WORK/kb_$round.sqlite"
-  eval_into "$WORK/test_$round" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
+  study_eval "$WORK/test_$round" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
     --kb "$WORK/kb_$round.sqlite" --label "after round $round"
 done
 
 step "the fast-path ablation: the test episodes without the knowledge base"
-eval_into "$WORK/test_no_kb" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
+study_eval "$WORK/test_no_kb" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
   --kb-use none --label "no knowledge base"
 
 step "paired comparisons"

@@ -161,6 +161,35 @@ TEST(CogDdnAgent, ASetObstacleFlagMakesExploreReplan) {
   EXPECT_TRUE(saw_block);
 }
 
+TEST(CogDdnAgent, ASetObstacleFlagStopsExploitWalkingIntoTheSameObstacle) {
+  // A mug straight ahead behind glass that depth does not see: the free floor looks clear,
+  // yet the step is blocked. Without reflection to step in, the fast process itself must
+  // not take that step again.
+  SyntheticScene scene;
+  scene.boxes.push_back(mug_at(0.0, 3.0));
+  FakeEnvironment env(scene);
+  env.hidden.push_back({{-1.5, 1.0}, {1.5, 1.0}});
+  env.reset({{0, 0}, 0, 0});
+  CogDdnAgent agent = make_agent({"Mug"}, {}, /*reflection=*/false);
+  agent.reset("I want a hot drink", 1);
+  bool saw_block = false;
+  for (int i = 0; i < 40 && !saw_block; ++i) {
+    StepRecord rec = agent.decide(env.observe());
+    ASSERT_TRUE(rec.action);
+    const ActResult res = env.act(*rec.action);
+    agent.observe_result(rec, res);
+    if (*rec.action == Action::MoveAhead && !res.success) {
+      saw_block = true;
+      EXPECT_EQ(rec.process, StepProcess::Exploit);
+      const StepRecord next = agent.decide(env.observe());
+      EXPECT_TRUE(next.obstacle_flag);
+      ASSERT_TRUE(next.action);
+      EXPECT_NE(*next.action, Action::MoveAhead) << next.thought.reasoning;
+    }
+  }
+  EXPECT_TRUE(saw_block);
+}
+
 TEST(CogDdnAgent, ExploitTakesSingleActionsAndDoneCarriesTheMatchedBox) {
   SyntheticScene scene;
   scene.boxes.push_back(mug_at(0.3, 3.0));

@@ -92,8 +92,8 @@ void build(const BuildOptions& o) {
   auto report = sim::build_expert_kb(spec, **factory, **store, progress);
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError{report.error().message()};
-  // The whole command's time: loading meshes and the perception model comes before the
-  // trajectories.
+  // The whole command's time beside the trajectories' (the store and the renderer factory
+  // are opened first).
   std::printf(
       "%d expert trajectories, %d entries written to %s (%d draws rejected as unsolvable), %.1f "
       "s (%.1f s of it the trajectories)%s%s\n",

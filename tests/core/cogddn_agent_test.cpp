@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "core/kb/store.h"
@@ -128,6 +129,27 @@ TEST(CogDdnAgent, ExploreReturnsASequenceAndPopsItWhileNothingMatches) {
   EXPECT_EQ(*second.action, first.thought.decision[1]);
 }
 
+// Steps a reflection-free agent (X is then the fast process's alone to heed) until a MoveAhead
+// is blocked: that step's record and the decision right after it.
+struct FirstBlock {
+  StepRecord blocked;
+  StepRecord next;
+};
+std::optional<FirstBlock> first_block(FakeEnvironment& env, int max_steps) {
+  CogDdnAgent agent = make_agent({"Mug"}, {}, /*reflection=*/false);
+  agent.reset("I want a hot drink", 1);
+  for (int i = 0; i < max_steps; ++i) {
+    StepRecord rec = agent.decide(env.observe());
+    EXPECT_TRUE(rec.action);
+    if (!rec.action) return std::nullopt;
+    const ActResult res = env.act(*rec.action);
+    agent.observe_result(rec, res);
+    if (*rec.action == Action::MoveAhead && !res.success)
+      return FirstBlock{std::move(rec), agent.decide(env.observe())};
+  }
+  return std::nullopt;
+}
+
 TEST(CogDdnAgent, ASetObstacleFlagMakesExploreReplan) {
   SyntheticScene scene;
   FakeEnvironment env(scene);
@@ -138,27 +160,15 @@ TEST(CogDdnAgent, ASetObstacleFlagMakesExploreReplan) {
                       {{-0.6, 0.6}, {-0.6, -0.6}}})
     env.hidden.push_back({a, b});
   env.reset({{0, 0}, 0, 30});
-  CogDdnAgent agent = make_agent({"Mug"}, {}, /*reflection=*/false);
-  agent.reset("I want a hot drink", 1);
-  bool saw_block = false;
-  for (int i = 0; i < 60 && !saw_block; ++i) {
-    StepRecord rec = agent.decide(env.observe());
-    ASSERT_TRUE(rec.action);
-    const ActResult res = env.act(*rec.action);
-    agent.observe_result(rec, res);
-    if (*rec.action == Action::MoveAhead && !res.success) {
-      saw_block = true;
-      ASSERT_FALSE(rec.queue.empty()) << "the block should interrupt a queued plan";
-      StepRecord next = agent.decide(env.observe());
-      EXPECT_TRUE(next.obstacle_flag);
-      EXPECT_EQ(next.process, StepProcess::Explore)
-          << "X must force a new plan, not pop the old one";
-      ASSERT_FALSE(next.thought.decision.empty());
-      EXPECT_NE(next.thought.decision.front(), Action::MoveAhead)
-          << "not straight into the obstacle again";
-    }
-  }
-  EXPECT_TRUE(saw_block);
+  const std::optional<FirstBlock> b = first_block(env, 60);
+  ASSERT_TRUE(b);
+  ASSERT_FALSE(b->blocked.queue.empty()) << "the block should interrupt a queued plan";
+  EXPECT_TRUE(b->next.obstacle_flag);
+  EXPECT_EQ(b->next.process, StepProcess::Explore)
+      << "X must force a new plan, not pop the old one";
+  ASSERT_FALSE(b->next.thought.decision.empty());
+  EXPECT_NE(b->next.thought.decision.front(), Action::MoveAhead)
+      << "not straight into the obstacle again";
 }
 
 TEST(CogDdnAgent, ASetObstacleFlagStopsExploitWalkingIntoTheSameObstacle) {
@@ -170,24 +180,12 @@ TEST(CogDdnAgent, ASetObstacleFlagStopsExploitWalkingIntoTheSameObstacle) {
   FakeEnvironment env(scene);
   env.hidden.push_back({{-1.5, 1.0}, {1.5, 1.0}});
   env.reset({{0, 0}, 0, 0});
-  CogDdnAgent agent = make_agent({"Mug"}, {}, /*reflection=*/false);
-  agent.reset("I want a hot drink", 1);
-  bool saw_block = false;
-  for (int i = 0; i < 40 && !saw_block; ++i) {
-    StepRecord rec = agent.decide(env.observe());
-    ASSERT_TRUE(rec.action);
-    const ActResult res = env.act(*rec.action);
-    agent.observe_result(rec, res);
-    if (*rec.action == Action::MoveAhead && !res.success) {
-      saw_block = true;
-      EXPECT_EQ(rec.process, StepProcess::Exploit);
-      const StepRecord next = agent.decide(env.observe());
-      EXPECT_TRUE(next.obstacle_flag);
-      ASSERT_TRUE(next.action);
-      EXPECT_NE(*next.action, Action::MoveAhead) << next.thought.reasoning;
-    }
-  }
-  EXPECT_TRUE(saw_block);
+  const std::optional<FirstBlock> b = first_block(env, 40);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->blocked.process, StepProcess::Exploit);
+  EXPECT_TRUE(b->next.obstacle_flag);
+  ASSERT_TRUE(b->next.action);
+  EXPECT_NE(*b->next.action, Action::MoveAhead) << b->next.thought.reasoning;
 }
 
 TEST(CogDdnAgent, ExploitTakesSingleActionsAndDoneCarriesTheMatchedBox) {

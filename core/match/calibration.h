@@ -15,6 +15,9 @@ namespace cogddn::core {
 
 constexpr int kCalibrationFeatures = 9;
 using CalibrationRow = std::array<double, kCalibrationFeatures>;
+// Where a row holds the neighbour score and the unknown-word share (the refusal gate reads them).
+constexpr size_t kNeighbourMaxFeature = 2;
+constexpr size_t kUnknownShareFeature = 8;
 
 // One row per category, in table order.
 std::vector<CalibrationRow> calibration_rows(const CategoryEvidence& evidence);

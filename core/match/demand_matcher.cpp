@@ -40,9 +40,9 @@ CalibrationRow gate_row(const std::vector<CalibrationRow>& rows, const std::vect
   const size_t best = size_t(std::max_element(p.begin(), p.end()) - p.begin());
   const double q = std::clamp(p[best], 1e-6, 1 - 1e-6);
   double neighbour = 0;
-  for (const CalibrationRow& row : rows) neighbour = std::max(neighbour, row[2]);
+  for (const CalibrationRow& row : rows) neighbour = std::max(neighbour, row[kNeighbourMaxFeature]);
   g[0] = std::log(q / (1 - q));
-  g[1] = rows[best][8];
+  g[1] = rows[best][kUnknownShareFeature];
   g[2] = neighbour;
   return g;
 }
@@ -168,7 +168,8 @@ Result<DemandMatcher> DemandMatcher::train(const InstructionSet& train, const Ca
     if (is_answer(train.items()[i], m.names_[best])) ++top1;
   }
   // the gate: held-out demands of the house against the outside demands, the two weighing
-  // the same; it scales every score of a demand, so it never changes their order
+  // the same (answering, a refused demand's scores are scaled under the threshold, order
+  // kept; here, choosing the threshold, they count as zero)
   std::vector<std::vector<double>> outside_p(outside_rows.size());
   for (size_t j = 0; j < outside_rows.size(); ++j)
     for (const CalibrationRow& row : outside_rows[j])

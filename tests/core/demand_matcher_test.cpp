@@ -125,10 +125,9 @@ TEST(DemandMatcher, RefusesFlowersWithoutAVaseAndAcceptsWithOne) {
   }
 }
 
-// "I want to fly to the moon" once matched Newspaper (the demand set swats a fly with one):
-// its "fly" lands on that instruction and nothing in the house competes. The gate, trained
-// on the demand set's outside demands against its own held-out demands, refuses it; no
-// outside demand says "fly" or "moon", so this is not recall of a training sentence.
+// The gate, trained on the demand set's seen outside demands against its own held-out
+// demands of the house, refuses held-out outside demands it never trained on. (Not every one:
+// "I want to fly to the moon" still matches Newspaper, docs/matching.md's Known limits.)
 TEST(DemandMatcher, RefusesDemandsFromOutsideTheHouseButNotTheHousesOwn) {
   const DemandMatcher& m = default_matcher();
   ASSERT_GT(m.gate_threshold(), 0);

@@ -35,18 +35,18 @@ constexpr Contraction kContractions[] = {
 
 // Sorted for binary search; function words, pronouns, auxiliaries and the framing words
 // of a request ("i need something to ..."), none of which tells objects apart.
-constexpr std::array<std::string_view, 96> kStopWords = {
-    "a",         "about", "after", "all",    "also",    "am",     "an",    "and",     "any",
-    "anything",  "are",   "as",    "at",     "be",      "been",   "being", "but",     "by",
-    "can",       "could", "did",   "do",     "does",    "doing",  "for",   "from",    "get",
-    "going",     "got",   "had",   "has",    "have",    "having", "he",    "her",     "here",
-    "him",       "his",   "how",   "i",      "if",      "in",     "into",  "is",      "it",
-    "its",       "just",  "let",   "like",   "looking", "may",    "me",    "might",   "mine",
-    "more",      "must",  "my",    "myself", "need",    "of",     "or",    "our",     "please",
-    "really",    "s",     "shall", "she",    "should",  "so",     "some",  "someone", "something",
-    "somewhere", "that",  "the",   "their",  "them",    "then",   "there", "these",   "they",
-    "this",      "those", "to",    "us",     "very",    "want",   "was",   "we",      "were",
-    "what",      "which", "will",  "with",   "would",   "you",
+constexpr std::array<std::string_view, 95> kStopWords = {
+    "a",        "about", "after", "all",    "also",    "am",     "an",    "and",     "any",
+    "anything", "are",   "as",    "at",     "be",      "been",   "being", "but",     "by",
+    "can",      "could", "did",   "do",     "does",    "doing",  "for",   "from",    "get",
+    "going",    "got",   "had",   "has",    "have",    "having", "he",    "her",     "here",
+    "him",      "his",   "how",   "i",      "if",      "in",     "into",  "is",      "it",
+    "its",      "just",  "let",   "like",   "looking", "may",    "me",    "might",   "mine",
+    "more",     "must",  "my",    "myself", "need",    "of",     "or",    "our",     "please",
+    "really",   "s",     "shall", "she",    "should",  "so",     "some",  "someone", "something",
+    "that",     "the",   "their", "them",   "then",    "there",  "these", "they",    "this",
+    "those",    "to",    "us",    "very",   "want",    "was",    "we",    "were",    "what",
+    "which",    "will",  "with",  "would",  "you",
 };
 
 void append_token(std::string token, std::vector<std::string>& out) {

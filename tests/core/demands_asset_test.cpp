@@ -5,8 +5,10 @@
 // expanded, punctuation dropped), an instruction of ours
 //   1. is not equal to any DDN instruction (train or validation);
 //   2. shares no word 4-gram with any DDN instruction when that 4-gram holds two or more
-//      content words (words outside the matcher's stop-word list): request frames such as
-//      "i want to make" are common English, "to make a sandwich" is borrowed text;
+//      content words (words outside the matcher's stop-word list, and not "somewhere",
+//      which the matcher keeps because it asks for a place): request frames such as
+//      "i want to make" or "i need somewhere to" are common English, "to make a sandwich"
+//      is borrowed text;
 //   3. shares at most two word 4-grams of any kind with any single DDN instruction.
 #include <gtest/gtest.h>
 
@@ -80,7 +82,7 @@ TEST(DemandsAsset, NoInstructionIsANearCopyOfADdnInstruction) {
   ASSERT_EQ(ddn.size(), 1692u + 241u);
   auto content_words = [](const Gram& g) {
     int n = 0;
-    for (const std::string& w : g) n += !is_stop_word(w);
+    for (const std::string& w : g) n += !is_stop_word(w) && w != "somewhere";
     return n;
   };
   auto check = [&](const std::string& ours_text) {

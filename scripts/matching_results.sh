@@ -30,7 +30,8 @@ measure() {  # name, then match eval's arguments
 }
 measure embedded-on-ddn-val --test "$val" --baseline tfidf
 measure embedded-on-own-unseen --test assets/demands.json:unseen --baseline tfidf
-measure embedded-on-ddn-train --test "$train" --baseline tfidf
+measure embedded-on-ddn-train --test "$train" --baseline tfidf \
+  --misses "$WORK/embedded-on-ddn-train-misses.jsonl"
 measure embedded-table-affordances-only-on-ddn-val --test "$val" --table-affordances-only
 measure ddn-on-ddn-val --train "$train" --test "$val" --baseline tfidf
 measure ddn-cv5 --train "$train" --cv 5
@@ -53,4 +54,6 @@ cp "$WORK/ddn/summary.json" "$OUT/navigation-ddn-matcher.json"
 cp "$WORK/embedded/summary.json" "$OUT/navigation-embedded-matcher.json"
 
 python3 scripts/matching_table.py --results "$OUT" --docs docs/matching.md \
+  --dev-misses "$WORK/embedded-on-ddn-train-misses.jsonl" \
+  --groups assets/demand_sources/groups.json \
   --wall-s $(( $(date +%s) - started ))

@@ -329,6 +329,17 @@ TEST(DemandMatcher, ADemandWhoseWordsNoInstructionUsedReachesItsCategoryThroughA
   EXPECT_GT(with, without);
 }
 
+// "somewhere" asks for a place, so it is a term, not a function word: with it dropped, this
+// demand (in no training file) reached the cutlery ("eat") before any table.
+TEST(DemandMatcher, SomewhereAsksForAPlace) {
+  EXPECT_FALSE(is_stop_word("somewhere"));
+  const std::string demand = "Find me somewhere to eat my meals.";
+  EXPECT_FALSE(in_any_training_file(demand));
+  const DemandAnalysis a = default_matcher().analyze(demand);
+  ASSERT_FALSE(a.ranked.empty());
+  EXPECT_EQ(a.ranked.front().category, "DiningTable");
+}
+
 // A category the demand rules out by name is never matched, and the explanation says so.
 TEST(DemandMatcher, ACategoryRuledOutByNameIsNotMatched) {
   const std::string demand = "I want to sleep, but not in the bed.";

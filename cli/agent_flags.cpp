@@ -46,6 +46,12 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                  "and score succeeded less often than this (0 = off; docs/knowledge_base.md)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_option("--reach-quantile", f->reach_quantile,
+                 "calibrated reach: step closer before a Done where this quantile of the true / "
+                 "judged distance of past stops puts the target beyond reach (0 = off; "
+                 "docs/knowledge_base.md)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_flag("--exploration-prior", f->exploration_prior,
                "head for landmarks the knowledge base says the wanted categories were found "
                "with (off by default: it cost SPL on the development split; "
@@ -139,6 +145,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objec
   c.reflection = !f.no_reflection;
   c.exploit_single_action = !f.exploit_sequences;
   c.stop_min_success = f.stop_min_success;
+  c.reach_quantile = f.reach_quantile;
   c.exploration_prior = f.exploration_prior;
   c.copy_reflection_across_houses = f.copy_reflection_across_houses;
   c.oracle_matcher = f.matcher == "oracle";

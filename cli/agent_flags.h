@@ -40,6 +40,7 @@ struct AgentFlags {
   bool no_reflection = false;
   bool exploit_sequences = false;
   double stop_min_success = 0.3;
+  double reach_quantile = 0.5;
   bool exploration_prior = false;
   bool copy_reflection_across_houses = false;
   std::string matcher = "learned";

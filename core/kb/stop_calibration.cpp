@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace cogddn::core {
 
 namespace {
 
 constexpr const char* kScorePrefix = "score:";
+constexpr const char* kGoalDistancePrefix = "goal_m:";
+// Judged distances outside this range say little of a stop's (a Done is rarely that far).
+constexpr double kReachMinJudgedM = 0.3, kReachMaxJudgedM = 3.0;
+// How many of the stops a reach estimate drew on are listed.
+constexpr size_t kReachShown = 4;
 
 bool has_tag(const KbEntry& e, const char* tag) {
   return std::find(e.tags.begin(), e.tags.end(), tag) != e.tags.end();
@@ -25,6 +31,23 @@ std::string stop_score_tag(double score) {
   char text[24];
   std::snprintf(text, sizeof text, "%s%.1f", kScorePrefix, score_band(score));
   return text;
+}
+
+std::string stop_goal_distance_tag(double distance_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%s%.2f", kGoalDistancePrefix, std::max(0.0, distance_m));
+  return text;
+}
+
+std::optional<double> stop_goal_distance_of(const KbEntry& e) {
+  const size_t n = std::char_traits<char>::length(kGoalDistancePrefix);
+  for (const std::string& t : e.tags)
+    if (t.rfind(kGoalDistancePrefix, 0) == 0) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str() + n, &end);
+      if (end && *end == '\0' && v >= 0 && std::isfinite(v)) return v;
+    }
+  return std::nullopt;
 }
 
 std::optional<double> stop_score_of(const KbEntry& e) {
@@ -53,7 +76,8 @@ void StopCalibration::add(const KbEntry& e) {
   const std::optional<bool> outcome = stop_outcome_of(e);
   if (!outcome) return;
   stops_[{e.situation.perception, e.situation.target_categories.front()}].push_back(
-      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome});
+      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome,
+       stop_goal_distance_of(e)});
   ++size_;
 }
 
@@ -84,6 +108,35 @@ StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) 
     (s->succeeded ? out.succeeded : out.failed)++;
     out.entries.push_back(s->id);
   }
+  return out;
+}
+
+ReachEvidence StopCalibration::reach(const std::string& perception, const std::string& category,
+                                     double quantile, int min_stops) const {
+  std::vector<std::pair<double, int64_t>> ratios;  // true / judged, entry
+  auto gather = [&](const std::vector<Stop>& stops) {
+    for (const Stop& s : stops)
+      if (s.goal_m && s.distance_m >= kReachMinJudgedM && s.distance_m <= kReachMaxJudgedM)
+        ratios.push_back({*s.goal_m / s.distance_m, s.id});
+  };
+  ReachEvidence out;
+  if (auto it = stops_.find({perception, category}); it != stops_.end()) gather(it->second);
+  out.per_category = int(ratios.size()) >= min_stops;
+  if (!out.per_category) {
+    ratios.clear();
+    for (auto it = stops_.lower_bound({perception, ""});
+         it != stops_.end() && it->first.first == perception; ++it)
+      gather(it->second);
+  }
+  if (ratios.empty() || int(ratios.size()) < min_stops) return out;
+  std::sort(ratios.begin(), ratios.end());
+  const size_t at =
+      std::min(ratios.size() - 1, size_t(std::floor(quantile * double(ratios.size()))));
+  out.stops = int(ratios.size());
+  out.ratio = ratios[at].first;
+  // the stops at and just above the quantile: the ones that set it
+  for (size_t i = at; i < ratios.size() && out.entries.size() < kReachShown; ++i)
+    out.entries.push_back(ratios[i].second);
   return out;
 }
 

@@ -26,6 +26,10 @@ inline constexpr const char* kStopFailedTag = "stop-failed";
 
 // "score:0.4": the detector's score floored to a tenth (1 for exact detections).
 std::string stop_score_tag(double score);
+// "goal_m:1.32": how far the goal the stop's box covered really was (written by the
+// analytic process after the episode; only when the box covered a goal).
+std::string stop_goal_distance_tag(double distance_m);
+std::optional<double> stop_goal_distance_of(const KbEntry& entry);
 // The score a stop entry's tags hold; nullopt when none does.
 std::optional<double> stop_score_of(const KbEntry& entry);
 // Whether an entry is a stop entry, and how that stop went (nullopt: not a stop entry).
@@ -46,6 +50,15 @@ struct StopEvidence {
   int count() const { return succeeded + failed; }
 };
 
+// What past stops with a known true distance say of how far a target judged at some
+// distance really is: the judged distance times `ratio`, a quantile of true / judged.
+struct ReachEvidence {
+  int stops = 0;              // 0: too few to say anything
+  bool per_category = false;  // from the category's own stops, else the perception's
+  double ratio = 1;
+  std::vector<int64_t> entries;  // the stops with the largest ratios (at most a few)
+};
+
 struct StopParams {
   double distance_window_m = 0.35;  // stops this much nearer or farther count
   double score_window = 0.15;       // ... and this much more or less confident
@@ -59,6 +72,10 @@ class StopCalibration {
   void add(const KbEntry& entry);
 
   StopEvidence evidence(const StopQuery& q, const StopParams& p = {}) const;
+  // The `quantile` of true / judged distance over the stops of `category` (at least
+  // `min_stops` of them), else over every stop of `perception`, else nothing.
+  ReachEvidence reach(const std::string& perception, const std::string& category, double quantile,
+                      int min_stops) const;
   size_t size() const { return size_; }
 
  private:
@@ -66,6 +83,7 @@ class StopCalibration {
     int64_t id;
     double distance_m, score;
     bool succeeded;
+    std::optional<double> goal_m;  // the true distance, when known
   };
   std::map<std::pair<std::string, std::string>, std::vector<Stop>> stops_;  // perception, cat
   size_t size_ = 0;

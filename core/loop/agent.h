@@ -2,6 +2,7 @@
 // oracle agent all implement this, so sessions and evaluations drive them alike.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ ObservationAccess access_for(const PerceptionSpec& perception);
 struct EpisodeFeedback {
   bool called_done = false;
   bool succeeded = false;  // NSR's indicator: a goal within reach and in view at Done
+  // How far the goal the Done's box covered really was (done_goal_distance_m); nullopt
+  // when it covered none.
+  std::optional<double> goal_distance_m;
 };
 
 class Agent {

@@ -307,11 +307,20 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
   const Situation s = make_situation(KbProcess::Exploit, view.free_space, view.obs.pose, target,
                                      obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Exploit, s, rec);
-  ExploitInput in{demand_, view,     matched,
-                  target,  memory_,  obstacle_flag_,
-                  map(),   examples, spec_.exploit_single_action};
+  // Calibrated reach: the reasoner approaches by the distance past stops say is true.
+  const std::optional<CalibratedTarget> calibrated = calibrated_target(target, rec);
+  ExploitInput in{demand_,
+                  view,
+                  matched,
+                  calibrated ? calibrated->target : target,
+                  memory_,
+                  obstacle_flag_,
+                  map(),
+                  examples,
+                  spec_.exploit_single_action};
   d.thought = reasoner_->exploit(in);
-  rec.process = d.thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
+  rec.process = d.thought.kb_entry || calibrated ? StepProcess::ExploitKb : StepProcess::Exploit;
+  if (calibrated) d.thought.reasoning = calibrated->why + " " + d.thought.reasoning;
   if (!d.thought.decision.empty() && d.thought.decision.front() == Action::Done &&
       spec_.stop_min_success > 0 && kb_use_allows(spec_.kb_use, KbProcess::Exploit))
     check_stop(view, target, d, rec);
@@ -419,6 +428,23 @@ bool CogDdnAgent::step_closer_pays(const TargetEstimate& target, Decision& d,
   return true;
 }
 
+std::optional<CogDdnAgent::CalibratedTarget> CogDdnAgent::calibrated_target(
+    const TargetEstimate& target, StepRecord& rec) const {
+  if (spec_.reach_quantile <= 0 || !kb_use_allows(spec_.kb_use, KbProcess::Exploit))
+    return std::nullopt;
+  const ReachEvidence ev = kb_->stops().reach(perception_input_, target.category,
+                                              spec_.reach_quantile, spec_.reach_min_stops);
+  if (ev.stops == 0) return std::nullopt;
+  note_consulted(ev.entries, kPooledShown, rec);
+  CalibratedTarget out{target, ""};
+  out.target.distance_m = target.distance_m * ev.ratio;
+  out.why = "Past stops with a known distance (" + std::to_string(ev.stops) + " at " +
+            (ev.per_category ? "a " + target.category : std::string("anything")) + ": " +
+            entry_ids_text(ev.entries) + ") put a target I judge at " + fixed1(target.distance_m) +
+            " m at up to " + fixed1(out.target.distance_m) + " m, so I count it as that far.";
+  return out;
+}
+
 void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Decision& d,
                              StepRecord& rec) {
   const bool can_step = target.distance_m > spec_.stop_closer_m &&
@@ -523,6 +549,7 @@ void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
                                   category + " looks like this I get closer or look on.";
   e.tags = {kStopTag, f.succeeded ? kStopSucceededTag : kStopFailedTag,
             stop_score_tag(stop_->score), "exploit"};
+  if (f.goal_distance_m) e.tags.push_back(stop_goal_distance_tag(*f.goal_distance_m));
   for (const std::string& c : stop_->context) e.tags.push_back(context_tag(c));
   if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
   e.episode_id = spec_.episode_id;

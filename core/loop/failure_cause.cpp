@@ -45,6 +45,18 @@ void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
   if (targeted && first_targeted_ < 0) first_targeted_ = record.step;
 }
 
+std::optional<double> done_goal_distance_m(const Frame& frame, const std::vector<GoalObject>& goals,
+                                           const PixelBox& selected, Vec2 position) {
+  const std::vector<GoalPixels> in_view = goal_pixels(frame, goals);
+  std::optional<double> out;
+  for (size_t i = 0; i < goals.size(); ++i)
+    if (in_view[i].pixels > 0 && iou(selected, in_view[i].box) >= kSameObjectIou) {
+      const double d = distance(position, goals[i].center.xz());
+      out = out ? std::min(*out, d) : d;
+    }
+  return out;
+}
+
 DoneChoice done_choice(const StepRecord& rec, const std::vector<std::string>& goals) {
   DoneChoice c;
   const Detection* pick = nullptr;

@@ -5,6 +5,7 @@
 // failure, a Done at the wrong distance a stopping failure.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ class GoalTrail {
   double closest_m_ = 1e9;
   bool done_on_goal_ = false;
 };
+
+// How far (horizontally) a goal whose box the Done's `selected` box covers is from
+// `position`, on the frame the Done saw; nullopt when the box covers no goal. Privileged: the
+// analytic process learns from it after the episode, the agent never sees it.
+std::optional<double> done_goal_distance_m(const Frame& frame, const std::vector<GoalObject>& goals,
+                                           const PixelBox& selected, Vec2 position);
 
 // What the agent stopped at: the detection whose box it selected with Done.
 struct DoneChoice {

@@ -15,6 +15,7 @@ Json agent_config_to_json(const AgentConfig& c) {
             {"reflection", c.reflection},
             {"exploit_single_action", c.exploit_single_action},
             {"stop_min_success", c.stop_min_success},
+            {"reach_quantile", c.reach_quantile},
             {"exploration_prior", c.exploration_prior},
             {"copy_reflection_across_houses", c.copy_reflection_across_houses},
             {"matcher", c.oracle_matcher ? "oracle" : "learned"},
@@ -77,6 +78,7 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto v = j.get("reflection")) c.reflection = v->boolean();
     if (auto v = j.get("exploit_single_action")) c.exploit_single_action = v->boolean();
     if (auto v = j.get("stop_min_success")) c.stop_min_success = v->number_in(0, 1);
+    if (auto v = j.get("reach_quantile")) c.reach_quantile = v->number_in(0, 1);
     if (auto v = j.get("exploration_prior")) c.exploration_prior = v->boolean();
     if (auto v = j.get("copy_reflection_across_houses"))
       c.copy_reflection_across_houses = v->boolean();

@@ -46,6 +46,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.reflection = config.reflection;
   spec.exploit_single_action = config.exploit_single_action;
   spec.stop_min_success = config.stop_min_success;
+  spec.reach_quantile = config.reach_quantile;
   spec.exploration_prior = config.exploration_prior;
   spec.copy_reflection_across_houses = config.copy_reflection_across_houses;
   spec.perception = config.perception;

@@ -1,5 +1,7 @@
 #include "core/session/session.h"
 
+#include "core/loop/failure_cause.h"
+
 #include <algorithm>
 
 namespace cogddn::core {
@@ -195,6 +197,20 @@ void Session::hand_over_experiences() {
   if (!entries.empty()) sink_(std::move(entries));
 }
 
+EpisodeFeedback Session::done_feedback() const {
+  EpisodeFeedback f{true, status().score.navigation_success, std::nullopt};
+  std::lock_guard<std::mutex> lock(mu_);
+  // The last record is the observation after Done, the one before it the Done itself.
+  if (records_.size() < 2) return f;
+  const StepRecord& done = records_[records_.size() - 2];
+  const StepRecord& after = records_.back();
+  if (done.selected_box && after.frame)
+    f.goal_distance_m =
+        done_goal_distance_m(*after.frame, oracle_->objects_of(spec().goal_categories),
+                             *done.selected_box, done.pose.position);
+  return f;
+}
+
 void Session::finish_if_over() {
   bool ended = false;
   {
@@ -206,8 +222,7 @@ void Session::finish_if_over() {
   }
   if (ended) {
     // The analytic process learns how a Done went (stop entries) when the run can score it.
-    if (oracle_ && progress_.called_done)
-      agent_->observe_outcome({true, status().score.navigation_success});
+    if (oracle_ && progress_.called_done) agent_->observe_outcome(done_feedback());
     hand_over_experiences();
     notify({SessionEvent::Kind::EpisodeEnded, 0});
   }

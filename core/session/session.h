@@ -97,6 +97,8 @@ class Session {
   void start_episode();  // reset env and agent, record observation 0
   StepResult step_once(const StepChoice& choice);
   void finish_if_over();
+  // How the Done went, for the analytic process (needs the oracle).
+  EpisodeFeedback done_feedback() const;
   // Gives the knowledge-base entries the agent wrote so far to the sink (episode end, reset).
   void hand_over_experiences();
   SessionStatus status_locked() const;

@@ -116,5 +116,17 @@ TEST(FailureCause, SaysWhatAWrongDoneStoppedAt) {
   EXPECT_EQ(failure_cause("wrong Done", far, &early, kGoals, 2.1), "Done too far from the goal");
 }
 
+TEST(FailureCause, TheTrueDistanceOfTheGoalADoneSelected) {
+  // What the analytic process learns calibrated reach from: only a box over a goal counts.
+  GoalTrail trail = mug_trail();
+  const std::vector<GoalObject> goals = {GoalObject{"Mug|1", "Mug", {2, 0.9, 0}, {}, kMugId}};
+  const auto frame = frame_with_goal(kMugBox);
+  const std::optional<double> d = done_goal_distance_m(*frame, goals, {11, 10, 20, 21}, {0, 0});
+  ASSERT_TRUE(d);
+  EXPECT_DOUBLE_EQ(*d, 2.0);
+  EXPECT_FALSE(done_goal_distance_m(*frame, goals, {25, 25, 35, 35}, {0, 0}));
+  EXPECT_FALSE(done_goal_distance_m(*frame_with_goal({0, 0, 0, 0}), goals, kMugBox, {0, 0}));
+}
+
 }  // namespace
 }  // namespace cogddn::core

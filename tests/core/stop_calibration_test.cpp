@@ -14,6 +14,7 @@
 #include "core/kb/store.h"
 #include "core/loop/cogddn_agent.h"
 #include "core/reason/builtin/builtin_reasoner.h"
+#include "core/reason/builtin/geometry_text.h"
 #include "core/runtime/agent_factory.h"
 #include "tests/core/fake_environment.h"
 
@@ -63,13 +64,15 @@ using test::FakeEnvironment;
 using test::SceneBox;
 using test::SyntheticScene;
 
-CogDdnAgent mug_agent(KbReader kb, bool exploration_prior = false) {
+CogDdnAgent mug_agent(KbReader kb, bool exploration_prior = false,
+                      double reach_quantile = CogDdnSpec{}.reach_quantile) {
   auto m = shared_matcher("");
   EXPECT_TRUE(m.ok());
   CogDdnSpec spec;
   spec.perception.mode = PerceptionSpec::Mode::Oracle;
   spec.oracle_categories = std::vector<std::string>{"Mug"};
   spec.exploration_prior = exploration_prior;
+  spec.reach_quantile = reach_quantile;
   return CogDdnAgent(spec, std::make_shared<BuiltinReasoner>(*m), std::move(kb));
 }
 
@@ -128,7 +131,7 @@ std::optional<OneStop> stop_once(const SyntheticScene& scene, bool succeeded) {
   const auto records = drive_to_done(agent, env);
   EXPECT_FALSE(records.empty());
   if (records.empty()) return std::nullopt;
-  agent.observe_outcome({true, succeeded});
+  agent.observe_outcome({true, succeeded, std::nullopt});
   const std::vector<KbEntry> entries = agent.take_experiences();
   EXPECT_EQ(entries.size(), 1u);
   if (entries.size() != 1) return std::nullopt;
@@ -304,6 +307,95 @@ TEST(CalibratedStopping, LearnsFromStopsAtAnyCategoryWhereToStop) {
   // Too few failures here, or nothing learned about stopping nearer: the Done stands.
   EXPECT_EQ(meet_done_after(d, 2, 3).action, Action::Done);
   EXPECT_EQ(meet_done_after(d, 3, 0).action, Action::Done);
+}
+
+TEST(StopCalibration, ReachIsAQuantileOfTrueOverJudgedDistance) {
+  EXPECT_EQ(stop_goal_distance_tag(1.234), "goal_m:1.23");
+  StopCalibration c;
+  auto add = [&](int64_t id, const std::string& category, double judged, double truth,
+                 const std::string& perception = "RGB") {
+    KbEntry e = stop_entry(id, category, judged, 0.7, truth <= 1.5, perception);
+    e.tags.push_back(stop_goal_distance_tag(truth));
+    EXPECT_EQ(stop_goal_distance_of(e), std::round(truth * 100) / 100);
+    c.add(e);
+  };
+  for (int i = 0; i < 10; ++i) add(i + 1, "Bed", 1.0, 1.0 + 0.1 * i);  // ratios 1.0 .. 1.9
+  add(20, "Bed", 1.0, 5.0, "RGB-D");                                   // another perception
+  add(21, "Bed", 5.0, 9.0);                      // judged farther than any Done: says little
+  c.add(stop_entry(22, "Bed", 1.0, 0.7, true));  // no true distance
+  const ReachEvidence bed = c.reach("RGB", "Bed", 0.75, 10);
+  EXPECT_EQ(bed.stops, 10);
+  EXPECT_TRUE(bed.per_category);
+  EXPECT_NEAR(bed.ratio, 1.7, 1e-9);
+  EXPECT_EQ(bed.entries, (std::vector<int64_t>{8, 9, 10}));
+  // A category with too few stops of its own borrows the perception's.
+  add(30, "Sofa", 2.0, 2.0);
+  const ReachEvidence sofa = c.reach("RGB", "Sofa", 0.5, 10);
+  EXPECT_FALSE(sofa.per_category);
+  EXPECT_EQ(sofa.stops, 11);
+  EXPECT_NEAR(sofa.ratio, 1.4, 1e-9);  // 1.0 .. 1.9 and Sofa's 1.0: the sixth of eleven
+  EXPECT_EQ(c.reach("RGB-D", "Bed", 0.75, 10).stops, 0);
+  EXPECT_EQ(c.reach("RGB", "Bed", 0.75, 12).stops, 0);
+}
+
+// The open Done's stop entry, ten times, each saying the mug really was `ratio` times as far
+// as judged; the agent's next decision at that Done.
+StepRecord meet_done_after_reach(const OpenDone& d, double ratio, std::vector<int64_t>* ids,
+                                 double reach_quantile = CogDdnSpec{}.reach_quantile) {
+  std::vector<KbEntry> stops;
+  for (int i = 0; i < 10; ++i) {
+    KbEntry e = d.stop;
+    e.tags = {kStopTag, kStopSucceededTag, stop_score_tag(1.0),
+              stop_goal_distance_tag(ratio * d.stop.situation.target_distance_m)};
+    stops.push_back(e);
+  }
+  const Frozen kb = store_and_freeze(stops);
+  *ids = kb.ids;
+  CogDdnAgent agent = mug_agent(kb.snapshot, false, reach_quantile);
+  agent.reset("I want a hot drink", 1);
+  FakeEnvironment env(d.scene);
+  env.reset(d.done.pose);
+  return agent.decide(env.observe());
+}
+
+TEST(CalibratedReach, StopsThatWereFartherThanJudgedMakeTheAgentStepCloser) {
+  const OpenDone d = open_done();
+  ASSERT_EQ(d.done.action, Action::Done);
+  const double judged = d.stop.situation.target_distance_m;
+  ASSERT_GT(judged, 0.7) << "the Done must leave room for a step";
+  ASSERT_LT(judged, 1.2);
+  // Past mugs judged this far were 1.6 times as far: beyond the reasoner's reach.
+  std::vector<int64_t> ids;
+  const StepRecord closer = meet_done_after_reach(d, 1.6, &ids);
+  EXPECT_EQ(closer.action, Action::MoveAhead) << closer.thought.reasoning;
+  EXPECT_EQ(closer.process, StepProcess::ExploitKb);
+  const std::string& why = closer.thought.reasoning;
+  EXPECT_NE(why.find("Past stops with a known distance (10 at a Mug"), std::string::npos) << why;
+  EXPECT_NE(why.find("at up to " + fixed1(judged * 1.6) + " m"), std::string::npos) << why;
+  ASSERT_EQ(ids.size(), 10u);
+  // the stops that set the quantile are the ones named
+  EXPECT_NE(std::find(closer.kb_consulted.begin(), closer.kb_consulted.end(), ids[5]),
+            closer.kb_consulted.end());
+  EXPECT_NE(why.find("#" + std::to_string(ids[5])), std::string::npos) << why;
+  // Judged right: the Done stands.
+  const StepRecord stays = meet_done_after_reach(d, 1.0, &ids);
+  EXPECT_EQ(stays.action, Action::Done) << stays.thought.reasoning;
+  // Off (--reach-quantile 0): the Done stands whatever the stops say.
+  EXPECT_EQ(meet_done_after_reach(d, 1.6, &ids, 0).action, Action::Done);
+}
+
+TEST(CalibratedReach, TheAnalyticProcessWritesHowFarTheGoalReallyWas) {
+  SyntheticScene scene;
+  scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.0, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});
+  FakeEnvironment env(scene);
+  env.reset({{0, 0}, 0, 0});
+  CogDdnAgent agent = mug_agent({});
+  agent.reset("I want a hot drink", 1);
+  ASSERT_FALSE(drive_to_done(agent, env).empty());
+  agent.observe_outcome({true, true, 1.234});
+  const std::vector<KbEntry> entries = agent.take_experiences();
+  ASSERT_EQ(entries.size(), 1u);
+  EXPECT_EQ(stop_goal_distance_of(entries[0]), 1.23);
 }
 
 TEST(ContextPrior, LiftsLandmarksSeenWhereAGoalWasFound) {

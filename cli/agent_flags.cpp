@@ -47,8 +47,8 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd.add_option("--reach-quantile", f->reach_quantile,
-                 "calibrated reach: step closer before a Done where this quantile of the true / "
-                 "judged distance of past stops puts the target beyond reach (0 = off; "
+                 "calibrated reach: approach a target by its judged distance times this "
+                 "quantile of true / judged distance over past stops (0 = off; "
                  "docs/knowledge_base.md)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

@@ -56,7 +56,7 @@ struct ReachEvidence {
   int stops = 0;              // 0: too few to say anything
   bool per_category = false;  // from the category's own stops, else the perception's
   double ratio = 1;
-  std::vector<int64_t> entries;  // the stops with the largest ratios (at most a few)
+  std::vector<int64_t> entries;  // the stops at and just above the quantile (a few)
 };
 
 struct StopParams {

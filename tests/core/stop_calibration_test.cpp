@@ -264,6 +264,20 @@ OpenDone open_done() {
   return out;
 }
 
+// With `stops` in a fresh store (their ids into `ids`), a fresh agent's decision at the open
+// Done's pose.
+StepRecord decide_at_done(const OpenDone& d, const std::vector<KbEntry>& stops,
+                          std::vector<int64_t>* ids,
+                          double reach_quantile = CogDdnSpec{}.reach_quantile) {
+  const Frozen kb = store_and_freeze(stops);
+  if (ids) *ids = kb.ids;
+  CogDdnAgent agent = mug_agent(kb.snapshot, false, reach_quantile);
+  agent.reset("I want a hot drink", 1);
+  FakeEnvironment env(d.scene);
+  env.reset(d.done.pose);
+  return agent.decide(env.observe());
+}
+
 // Stops at other categories, `failed_here` failed ones at the Done's distance and
 // `succeeded_nearer` succeeded ones a step nearer; the agent's next decision at that Done.
 StepRecord meet_done_after(const OpenDone& d, int failed_here, int succeeded_nearer,
@@ -278,13 +292,7 @@ StepRecord meet_done_after(const OpenDone& d, int failed_here, int succeeded_nea
     e.tags = {kStopTag, nearer ? kStopSucceededTag : kStopFailedTag, stop_score_tag(1.0)};
     stops.push_back(e);
   }
-  const Frozen kb = store_and_freeze(stops);
-  if (ids) *ids = kb.ids;
-  CogDdnAgent agent = mug_agent(kb.snapshot);
-  agent.reset("I want a hot drink", 1);
-  FakeEnvironment env(d.scene);
-  env.reset(d.done.pose);
-  return agent.decide(env.observe());
+  return decide_at_done(d, stops, ids);
 }
 
 TEST(CalibratedStopping, LearnsFromStopsAtAnyCategoryWhereToStop) {
@@ -349,13 +357,7 @@ StepRecord meet_done_after_reach(const OpenDone& d, double ratio, std::vector<in
               stop_goal_distance_tag(ratio * d.stop.situation.target_distance_m)};
     stops.push_back(e);
   }
-  const Frozen kb = store_and_freeze(stops);
-  *ids = kb.ids;
-  CogDdnAgent agent = mug_agent(kb.snapshot, false, reach_quantile);
-  agent.reset("I want a hot drink", 1);
-  FakeEnvironment env(d.scene);
-  env.reset(d.done.pose);
-  return agent.decide(env.observe());
+  return decide_at_done(d, stops, ids, reach_quantile);
 }
 
 TEST(CalibratedReach, StopsThatWereFartherThanJudgedMakeTheAgentStepCloser) {

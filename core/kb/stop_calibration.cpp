@@ -76,9 +76,17 @@ void StopCalibration::add(const KbEntry& e) {
   const std::optional<bool> outcome = stop_outcome_of(e);
   if (!outcome) return;
   stops_[{e.situation.perception, e.situation.target_categories.front()}].push_back(
-      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome,
-       stop_goal_distance_of(e)});
+      {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome});
   ++size_;
+  // Calibrated reach reads quantiles every exploit step: the ratios are kept sorted here.
+  const std::optional<double> goal_m = stop_goal_distance_of(e);
+  const double judged = e.situation.target_distance_m;
+  if (!goal_m || judged < kReachMinJudgedM || judged > kReachMaxJudgedM) return;
+  const Ratio r{*goal_m / judged, e.id};
+  for (std::vector<Ratio>* v :
+       {&ratios_[{e.situation.perception, e.situation.target_categories.front()}],
+        &ratios_[{e.situation.perception, ""}]})
+    v->insert(std::upper_bound(v->begin(), v->end(), r), r);
 }
 
 StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) const {
@@ -113,30 +121,24 @@ StopEvidence StopCalibration::evidence(const StopQuery& q, const StopParams& p) 
 
 ReachEvidence StopCalibration::reach(const std::string& perception, const std::string& category,
                                      double quantile, int min_stops) const {
-  std::vector<std::pair<double, int64_t>> ratios;  // true / judged, entry
-  auto gather = [&](const std::vector<Stop>& stops) {
-    for (const Stop& s : stops)
-      if (s.goal_m && s.distance_m >= kReachMinJudgedM && s.distance_m <= kReachMaxJudgedM)
-        ratios.push_back({*s.goal_m / s.distance_m, s.id});
-  };
   ReachEvidence out;
-  if (auto it = stops_.find({perception, category}); it != stops_.end()) gather(it->second);
-  out.per_category = int(ratios.size()) >= min_stops;
-  if (!out.per_category) {
-    ratios.clear();
-    for (auto it = stops_.lower_bound({perception, ""});
-         it != stops_.end() && it->first.first == perception; ++it)
-      gather(it->second);
+  const std::vector<Ratio>* ratios = nullptr;
+  for (const std::string& key : {category, std::string()}) {
+    auto it = ratios_.find({perception, key});
+    if (it != ratios_.end() && int(it->second.size()) >= min_stops) {
+      ratios = &it->second;
+      out.per_category = !key.empty();
+      break;
+    }
   }
-  if (ratios.empty() || int(ratios.size()) < min_stops) return out;
-  std::sort(ratios.begin(), ratios.end());
+  if (!ratios || ratios->empty()) return out;
   const size_t at =
-      std::min(ratios.size() - 1, size_t(std::floor(quantile * double(ratios.size()))));
-  out.stops = int(ratios.size());
-  out.ratio = ratios[at].first;
+      std::min(ratios->size() - 1, size_t(std::floor(quantile * double(ratios->size()))));
+  out.stops = int(ratios->size());
+  out.ratio = (*ratios)[at].first;
   // the stops at and just above the quantile: the ones that set it
-  for (size_t i = at; i < ratios.size() && out.entries.size() < kReachShown; ++i)
-    out.entries.push_back(ratios[i].second);
+  for (size_t i = at; i < ratios->size() && out.entries.size() < kReachShown; ++i)
+    out.entries.push_back((*ratios)[i].second);
   return out;
 }
 

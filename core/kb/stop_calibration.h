@@ -83,9 +83,12 @@ class StopCalibration {
     int64_t id;
     double distance_m, score;
     bool succeeded;
-    std::optional<double> goal_m;  // the true distance, when known
   };
   std::map<std::pair<std::string, std::string>, std::vector<Stop>> stops_;  // perception, cat
+  // Sorted true / judged distances of the stops that know the true one, with their entry:
+  // per perception and category, and per perception under the category "".
+  using Ratio = std::pair<double, int64_t>;
+  std::map<std::pair<std::string, std::string>, std::vector<Ratio>> ratios_;
   size_t size_ = 0;
 };
 

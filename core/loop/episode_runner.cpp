@@ -45,7 +45,8 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.spec = spec;
   EpisodeStepper stepper(env, agent, spec, episode_seed);
   stepper.reset();
-  GoalTrail trail(oracle.objects_of(spec.goal_categories));
+  const std::vector<GoalObject> goals = oracle.objects_of(spec.goal_categories);
+  GoalTrail trail(goals);
   while (!stepper.over()) {
     // The frame the step decides on, before stepping replaces it.
     const std::shared_ptr<const Frame> frame = stepper.current().frame;
@@ -73,12 +74,8 @@ EpisodeOutcome run_episode(Environment& env, Agent& agent, const Oracle& oracle,
   out.cause = failure_cause(failure_reason_name(out.failure), trail, done_record,
                             spec.goal_categories, out.score.nearest_goal_m);
   out.goal_seen_step = trail.first_seen_step();
-  EpisodeFeedback feedback{out.end.called_done, out.score.navigation_success, std::nullopt};
-  if (done_record && done_record->selected_box && last.frame)
-    feedback.goal_distance_m =
-        done_goal_distance_m(*last.frame, oracle.objects_of(spec.goal_categories),
-                             *done_record->selected_box, done_record->pose.position);
-  agent.observe_outcome(feedback);
+  agent.observe_outcome(episode_feedback(out.end.called_done, out.score.navigation_success,
+                                         done_record, last.frame.get(), goals));
   out.experiences = agent.take_experiences();
   out.wall_ms = ms_since(t_start);
   return out;

@@ -16,6 +16,11 @@ bool is_goal(const std::string& category, const std::vector<std::string>& goals)
 // detector's boxes are loose; a category alone would count a false positive).
 constexpr double kSameObjectIou = 0.3;
 
+// The box (the one selected with Done) covers this goal in view.
+bool covers(const PixelBox& box, const GoalPixels& goal) {
+  return goal.pixels > 0 && iou(box, goal.box) >= kSameObjectIou;
+}
+
 }  // namespace
 
 void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
@@ -37,9 +42,7 @@ void GoalTrail::observe(const Frame* frame, const StepRecord& record) {
   }
   if (record.action == Action::Done && record.selected_box)
     for (size_t i = 0; i < goals_.size(); ++i)
-      done_on_goal_ =
-          done_on_goal_ ||
-          (in_view[i].pixels > 0 && iou(*record.selected_box, in_view[i].box) >= kSameObjectIou);
+      done_on_goal_ = done_on_goal_ || covers(*record.selected_box, in_view[i]);
   if (seen && first_seen_ < 0) first_seen_ = record.step;
   if (detected && first_detected_ < 0) first_detected_ = record.step;
   if (targeted && first_targeted_ < 0) first_targeted_ = record.step;
@@ -50,11 +53,20 @@ std::optional<double> done_goal_distance_m(const Frame& frame, const std::vector
   const std::vector<GoalPixels> in_view = goal_pixels(frame, goals);
   std::optional<double> out;
   for (size_t i = 0; i < goals.size(); ++i)
-    if (in_view[i].pixels > 0 && iou(selected, in_view[i].box) >= kSameObjectIou) {
+    if (covers(selected, in_view[i])) {
       const double d = distance(position, goals[i].center.xz());
       out = out ? std::min(*out, d) : d;
     }
   return out;
+}
+
+EpisodeFeedback episode_feedback(bool called_done, bool succeeded, const StepRecord* done,
+                                 const Frame* after, const std::vector<GoalObject>& goals) {
+  EpisodeFeedback f{called_done, succeeded, std::nullopt};
+  if (called_done && done && done->selected_box && after)
+    f.goal_distance_m =
+        done_goal_distance_m(*after, goals, *done->selected_box, done->pose.position);
+  return f;
 }
 
 DoneChoice done_choice(const StepRecord& rec, const std::vector<std::string>& goals) {

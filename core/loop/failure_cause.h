@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/env/oracle.h"
+#include "core/loop/agent.h"
 #include "core/loop/step_record.h"
 
 namespace cogddn::core {
@@ -43,6 +44,11 @@ class GoalTrail {
 // analytic process learns from it after the episode, the agent never sees it.
 std::optional<double> done_goal_distance_m(const Frame& frame, const std::vector<GoalObject>& goals,
                                            const PixelBox& selected, Vec2 position);
+
+// How an episode ended, for the analytic process: `done` is the Done's record (nullptr when
+// none) and `after` the frame after it, which shows what the Done saw (a Done does not move).
+EpisodeFeedback episode_feedback(bool called_done, bool succeeded, const StepRecord* done,
+                                 const Frame* after, const std::vector<GoalObject>& goals);
 
 // What the agent stopped at: the detection whose box it selected with Done.
 struct DoneChoice {

@@ -198,17 +198,12 @@ void Session::hand_over_experiences() {
 }
 
 EpisodeFeedback Session::done_feedback() const {
-  EpisodeFeedback f{true, status().score.navigation_success, std::nullopt};
+  const bool succeeded = status().score.navigation_success;
   std::lock_guard<std::mutex> lock(mu_);
   // The last record is the observation after Done, the one before it the Done itself.
-  if (records_.size() < 2) return f;
-  const StepRecord& done = records_[records_.size() - 2];
-  const StepRecord& after = records_.back();
-  if (done.selected_box && after.frame)
-    f.goal_distance_m =
-        done_goal_distance_m(*after.frame, oracle_->objects_of(spec().goal_categories),
-                             *done.selected_box, done.pose.position);
-  return f;
+  const StepRecord* done = records_.size() >= 2 ? &records_[records_.size() - 2] : nullptr;
+  return episode_feedback(true, succeeded, done, records_.back().frame.get(),
+                          oracle_->objects_of(spec().goal_categories));
 }
 
 void Session::finish_if_over() {

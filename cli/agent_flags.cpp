@@ -47,9 +47,9 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd.add_option("--reach-quantile", f->reach_quantile,
-                 "calibrated reach: approach a target by its judged distance times this "
-                 "quantile of true / judged distance over past stops (0 = off; "
-                 "docs/knowledge_base.md)")
+                 "calibrated reach: step closer instead of a Done while the judged distance "
+                 "times this quantile of true / judged over past stops is beyond reach and "
+                 "the way is open (0 = off; docs/knowledge_base.md)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd.add_flag("--exploration-prior", f->exploration_prior,

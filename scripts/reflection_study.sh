@@ -21,6 +21,10 @@
 #   scripts/reflection_study.sh --resume    # continue where it stopped
 #   DEV=1 scripts/reflection_study.sh       # the development run: the same rounds, evaluated
 #                                           # on gen:150-199 with the development split
+#   DEV=1 DEV_SCENES=gen:100200-100249 scripts/reflection_study.sh
+#                                           # ... on houses the detector never trained on
+#                                           # (it trained on gen:0-199) and the study never
+#                                           # reports: their approaches fail as the unseen ones'
 #
 # Needs a built cogddn and DDN's instruction files (DDN=..., by default ../shared/data/ddn).
 set -euo pipefail
@@ -50,8 +54,10 @@ for f in "$DDN/instruction_train_check.json" "$DDN/instruction_val_check.json"; 
   [ -f "$f" ] || { echo "$0: missing $f (set DDN=folder of DDN's instruction splits)" >&2; exit 1; }
 done
 if [ -n "${DEV:-}" ]; then
+  DEV_SCENES=${DEV_SCENES:-gen:150-199}
   WORK=${WORK%/}-dev
-  TEST=(--cells seen-seen --seen-scenes gen:150-199 --seen-instructions "$WORK/instructions_dev.json")
+  [ "$DEV_SCENES" = gen:150-199 ] || WORK=$WORK-${DEV_SCENES//[:]/-}
+  TEST=(--cells seen-seen --seen-scenes "$DEV_SCENES" --seen-instructions "$WORK/instructions_dev.json")
 else
   TEST=(--cells unseen-unseen --unseen-instructions "$DDN/instruction_val_check.json")
 fi

@@ -307,22 +307,14 @@ CogDdnAgent::Decision CogDdnAgent::exploit(const View& view, const std::vector<M
   const Situation s = make_situation(KbProcess::Exploit, view.free_space, view.obs.pose, target,
                                      obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Exploit, s, rec);
-  // Calibrated reach: the reasoner approaches by the distance past stops say is true.
-  const std::optional<CalibratedTarget> calibrated = calibrated_target(target, rec);
-  ExploitInput in{demand_,
-                  view,
-                  matched,
-                  calibrated ? calibrated->target : target,
-                  memory_,
-                  obstacle_flag_,
-                  map(),
-                  examples,
-                  spec_.exploit_single_action};
+  ExploitInput in{demand_, view,     matched,
+                  target,  memory_,  obstacle_flag_,
+                  map(),   examples, spec_.exploit_single_action};
   d.thought = reasoner_->exploit(in);
-  rec.process = d.thought.kb_entry || calibrated ? StepProcess::ExploitKb : StepProcess::Exploit;
-  if (calibrated) d.thought.reasoning = calibrated->why + " " + d.thought.reasoning;
+  rec.process = d.thought.kb_entry ? StepProcess::ExploitKb : StepProcess::Exploit;
   if (!d.thought.decision.empty() && d.thought.decision.front() == Action::Done &&
-      spec_.stop_min_success > 0 && kb_use_allows(spec_.kb_use, KbProcess::Exploit))
+      !reach_says_closer(in, d, rec) && spec_.stop_min_success > 0 &&
+      kb_use_allows(spec_.kb_use, KbProcess::Exploit))
     check_stop(view, target, d, rec);
   if (!d.rejected_target.empty()) return d;
   if (!d.thought.decision.empty()) {
@@ -428,21 +420,32 @@ bool CogDdnAgent::step_closer_pays(const TargetEstimate& target, Decision& d,
   return true;
 }
 
-std::optional<CogDdnAgent::CalibratedTarget> CogDdnAgent::calibrated_target(
-    const TargetEstimate& target, StepRecord& rec) const {
-  if (spec_.reach_quantile <= 0 || !kb_use_allows(spec_.kb_use, KbProcess::Exploit))
-    return std::nullopt;
+bool CogDdnAgent::reach_says_closer(const ExploitInput& in, Decision& d, StepRecord& rec) const {
+  if (spec_.reach_quantile <= 0 || !kb_use_allows(spec_.kb_use, KbProcess::Exploit)) return false;
+  const TargetEstimate& target = in.target;
+  const bool can_step = !obstacle_flag_ && std::abs(target.bearing_deg) <= 15 &&
+                        in.view.free_space.ahead_clear_m >= kStepClearanceM;
   const ReachEvidence ev = kb_->stops().reach(perception_input_, target.category,
                                               spec_.reach_quantile, spec_.reach_min_stops);
-  if (ev.stops == 0) return std::nullopt;
+  if (ev.stops == 0) return false;
+  const double calibrated_m = target.distance_m * ev.ratio;
+  if (calibrated_m <= spec_.reach_m) return false;
+  const std::string past = "Past stops with a known distance (" + std::to_string(ev.stops) +
+                           " at " +
+                           (ev.per_category ? "a " + target.category : std::string("anything")) +
+                           ": " + entry_ids_text(ev.entries) + ") put a target I judge at " +
+                           fixed1(target.distance_m) + " m at up to " + fixed1(calibrated_m) + " m";
+  // Blocked, the Done stands: approaching around an obstacle a target already judged within
+  // reach timed out more often than it paid in houses the detector never saw (development.json).
+  if (!can_step) return false;
   note_consulted(ev.entries, kPooledShown, rec);
-  CalibratedTarget out{target, ""};
-  out.target.distance_m = target.distance_m * ev.ratio;
-  out.why = "Past stops with a known distance (" + std::to_string(ev.stops) + " at " +
-            (ev.per_category ? "a " + target.category : std::string("anything")) + ": " +
-            entry_ids_text(ev.entries) + ") put a target I judge at " + fixed1(target.distance_m) +
-            " m at up to " + fixed1(out.target.distance_m) + " m, so I count it as that far.";
-  return out;
+  rec.process = StepProcess::ExploitKb;
+  d.thought.reasoning =
+      past + ", beyond my reach of " + fixed1(spec_.reach_m) + " m, so I move closer first.";
+  d.thought.decision = {Action::MoveAhead};
+  d.thought.selected_box.reset();
+  d.action = Action::MoveAhead;
+  return true;
 }
 
 void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Decision& d,

@@ -52,13 +52,15 @@ struct CogDdnSpec {
   // times: the distance to stop at, learned from outcomes (chosen on training rounds).
   double stop_closer_gain = 0.1;
   int stop_closer_failures = 3;
-  // Calibrated reach (with --kb-use exploit or all): the reasoner approaches a target at its
-  // judged distance times this quantile of true / judged over past stops (the analytic
-  // process writes the true distance after each episode); 0: off. The category's own stops
-  // once it has reach_min_stops of them, else the perception's (chosen on the development
-  // split, docs/knowledge_base.md).
+  // Calibrated reach (with --kb-use exploit or all): a Done becomes a step closer, when the
+  // agent can take one, while the target's judged distance times this quantile of true /
+  // judged over past stops (the analytic process writes the true distance after each
+  // episode) is beyond reach_m (the builtin reasoner's reach); 0: off. The category's own
+  // stops once it has reach_min_stops of them, else the perception's (chosen on the
+  // development splits, docs/knowledge_base.md).
   double reach_quantile = 0.5;
   int reach_min_stops = 10;
+  double reach_m = 1.2;
   // Reflection entries from other houses decide on the fast path too (kb/transfer.h).
   bool copy_reflection_across_houses = false;
   // The exploration prior (with --kb-use exploit or all): head for a landmark in view where
@@ -154,14 +156,9 @@ class CogDdnAgent : public Agent {
   // The learned stopping distance: true (and `d` a step closer) where past stops one step
   // nearer succeeded clearly more often than those like this one.
   bool step_closer_pays(const TargetEstimate& target, Decision& d, StepRecord& rec) const;
-  // Calibrated reach: `target` at the distance past stops with a known true distance say a
-  // target judged so far really is, and why (naming them); nullopt without them.
-  struct CalibratedTarget {
-    TargetEstimate target;
-    std::string why;
-  };
-  std::optional<CalibratedTarget> calibrated_target(const TargetEstimate& target,
-                                                    StepRecord& rec) const;
+  // Calibrated reach: true (and `d`, a Done, a step closer) where past stops with a known true
+  // distance put a target judged so far beyond reach_m and the agent can step toward it.
+  bool reach_says_closer(const ExploitInput& in, Decision& d, StepRecord& rec) const;
   // The nearest experiences for `process` when --kb-use allows it, noted in the record.
   std::vector<KbMatch> consult_kb(KbProcess process, const Situation& s, StepRecord& rec) const;
   // The corrected experience reflection stores for the snapshot before hindrance `h`.

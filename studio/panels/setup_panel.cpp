@@ -90,7 +90,7 @@ void draw_setup_panel(ViewModel& vm) {
   const double stop_lo = 0, stop_hi = 1;
   ImGui::SliderScalar("stop min success", ImGuiDataType_Double, &a.stop_min_success, &stop_lo,
                       &stop_hi, "%.2f");
-  // Calibrated reach: approach by the distance past stops say a judged target really is.
+  // Calibrated reach: step closer before a Done where past stops say the target is farther.
   ImGui::SliderScalar("reach quantile", ImGuiDataType_Double, &a.reach_quantile, &stop_lo, &stop_hi,
                       "%.2f");
   ImGui::InputInt("max steps", &s.max_steps);

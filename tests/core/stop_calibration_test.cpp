@@ -386,6 +386,21 @@ TEST(CalibratedReach, StopsThatWereFartherThanJudgedMakeTheAgentStepCloser) {
   EXPECT_EQ(meet_done_after_reach(d, 1.6, &ids, 0).action, Action::Done);
 }
 
+TEST(CalibratedReach, ABlockedWayKeepsTheDone) {
+  OpenDone d = open_done();
+  ASSERT_EQ(d.done.action, Action::Done);
+  EXPECT_EQ(meet_done_after_reach(d, 1.6, nullptr).action, Action::MoveAhead);
+  // A shelf at head height just in front of the agent at that Done (a level camera sees no
+  // floor this near): the mug stays in view below it, and no step fits (it needs 0.53 m).
+  ASSERT_EQ(d.done.pose.yaw_deg, 0);  // facing +z
+  ASSERT_EQ(d.done.pose.horizon_deg, 0);
+  const Vec2 at = d.done.pose.position;
+  d.scene.boxes.push_back(
+      {8, InstanceKind::Wall, "", {at.x, 1.55, at.z + 0.45}, {1.0, 0.4, 0.1}, 0});
+  const StepRecord blocked = meet_done_after_reach(d, 1.6, nullptr);
+  EXPECT_EQ(blocked.action, Action::Done) << blocked.thought.reasoning;
+}
+
 TEST(CalibratedReach, TheAnalyticProcessWritesHowFarTheGoalReallyWas) {
   SyntheticScene scene;
   scene.boxes.push_back({7, InstanceKind::Object, "Mug", {0.0, 0.8, 3.0}, {0.3, 0.3, 0.3}, 0});

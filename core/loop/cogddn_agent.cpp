@@ -383,6 +383,11 @@ constexpr size_t kPooledShown = 4;
 // How many more neighbours are fetched when other houses' reflection entries are left out.
 constexpr int kTransferFetchFactor = 8;
 
+// The agent faces the target and a MoveAhead fits in front of it.
+bool step_fits(const View& view, const TargetEstimate& target) {
+  return std::abs(target.bearing_deg) <= 15 && view.free_space.ahead_clear_m >= kStepClearanceM;
+}
+
 void note_consulted(const std::vector<int64_t>& ids, size_t at_most, StepRecord& rec) {
   for (size_t i = 0; i < std::min(ids.size(), at_most); ++i) rec.kb_consulted.push_back(ids[i]);
 }
@@ -423,25 +428,22 @@ bool CogDdnAgent::step_closer_pays(const TargetEstimate& target, Decision& d,
 bool CogDdnAgent::reach_says_closer(const ExploitInput& in, Decision& d, StepRecord& rec) const {
   if (spec_.reach_quantile <= 0 || !kb_use_allows(spec_.kb_use, KbProcess::Exploit)) return false;
   const TargetEstimate& target = in.target;
-  const bool can_step = !obstacle_flag_ && std::abs(target.bearing_deg) <= 15 &&
-                        in.view.free_space.ahead_clear_m >= kStepClearanceM;
+  // Blocked, the Done stands: approaching around an obstacle a target already judged within
+  // reach timed out more often than it paid in houses the detector never saw (development.json).
+  if (obstacle_flag_ || !step_fits(in.view, target)) return false;
   const ReachEvidence ev = kb_->stops().reach(perception_input_, target.category,
                                               spec_.reach_quantile, spec_.reach_min_stops);
   if (ev.stops == 0) return false;
   const double calibrated_m = target.distance_m * ev.ratio;
   if (calibrated_m <= spec_.reach_m) return false;
-  const std::string past = "Past stops with a known distance (" + std::to_string(ev.stops) +
-                           " at " +
-                           (ev.per_category ? "a " + target.category : std::string("anything")) +
-                           ": " + entry_ids_text(ev.entries) + ") put a target I judge at " +
-                           fixed1(target.distance_m) + " m at up to " + fixed1(calibrated_m) + " m";
-  // Blocked, the Done stands: approaching around an obstacle a target already judged within
-  // reach timed out more often than it paid in houses the detector never saw (development.json).
-  if (!can_step) return false;
   note_consulted(ev.entries, kPooledShown, rec);
   rec.process = StepProcess::ExploitKb;
-  d.thought.reasoning =
-      past + ", beyond my reach of " + fixed1(spec_.reach_m) + " m, so I move closer first.";
+  d.thought.reasoning = "Past stops with a known distance (" + std::to_string(ev.stops) + " at " +
+                        (ev.per_category ? "a " + target.category : std::string("anything")) +
+                        ": " + entry_ids_text(ev.entries) + ") put a target I judge at " +
+                        fixed1(target.distance_m) + " m at up to " + fixed1(calibrated_m) +
+                        " m, beyond my reach of " + fixed1(spec_.reach_m) +
+                        " m, so I move closer first.";
   d.thought.decision = {Action::MoveAhead};
   d.thought.selected_box.reset();
   d.action = Action::MoveAhead;
@@ -450,9 +452,7 @@ bool CogDdnAgent::reach_says_closer(const ExploitInput& in, Decision& d, StepRec
 
 void CogDdnAgent::check_stop(const View& view, const TargetEstimate& target, Decision& d,
                              StepRecord& rec) {
-  const bool can_step = target.distance_m > spec_.stop_closer_m &&
-                        std::abs(target.bearing_deg) <= 15 &&
-                        view.free_space.ahead_clear_m >= kStepClearanceM;
+  const bool can_step = target.distance_m > spec_.stop_closer_m && step_fits(view, target);
   if (can_step && step_closer_pays(target, d, rec)) return;
   const StopEvidence ev =
       kb_->stops().evidence({target.category, perception_input_, target.distance_m, target.score});

@@ -82,8 +82,9 @@ def markdown(s):
           f"after each round the same {n} {test_cell} episodes (unseen houses, DDN's val "
           f"instructions; the SHA-256 of their list, `{s['episodes_sha256'][:16]}...`, was committed "
           f"before they were run) are evaluated with the base as it then is. Rules and "
-          f"thresholds were chosen on the development split (gen:150-199, the other fifth of the "
-          f"train instructions).", "",
+          f"thresholds were chosen on two development splits, both with the other fifth of the train "
+          f"instructions: gen:150-199 and gen:100200-100249, houses the detector never trained on "
+          f"(`results/reflection_study/development.json`).", "",
           f"| Round | KB entries | Training NSR | Training SPL | {test_cell} NSR | {test_cell} SPL | "
           f"{test_cell} SSR |",
           "|---:|---:|---:|---:|---:|---:|---:|"]

@@ -78,7 +78,7 @@ void StopCalibration::add(const KbEntry& e) {
   stops_[{e.situation.perception, e.situation.target_categories.front()}].push_back(
       {e.id, e.situation.target_distance_m, stop_score_of(e).value_or(1.0), *outcome});
   ++size_;
-  // Calibrated reach reads quantiles every exploit step: the ratios are kept sorted here.
+  // Calibrated reach reads a quantile at every Done: the ratios are kept sorted here.
   const std::optional<double> goal_m = stop_goal_distance_of(e);
   const double judged = e.situation.target_distance_m;
   if (!goal_m || judged < kReachMinJudgedM || judged > kReachMaxJudgedM) return;

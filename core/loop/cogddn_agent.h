@@ -24,6 +24,7 @@
 #include "core/loop/short_term_memory.h"
 #include "core/perception/perception.h"
 #include "core/perception/track_association.h"
+#include "core/reason/builtin/exploit_policy.h"
 #include "core/reason/reasoner.h"
 
 namespace cogddn::core {
@@ -60,7 +61,7 @@ struct CogDdnSpec {
   // development splits, docs/knowledge_base.md).
   double reach_quantile = 0.5;
   int reach_min_stops = 10;
-  double reach_m = 1.2;
+  double reach_m = ExploitParams{}.reach_m;
   // Reflection entries from other houses decide on the fast path too (kb/transfer.h).
   bool copy_reflection_across_houses = false;
   // The exploration prior (with --kb-use exploit or all): head for a landmark in view where

@@ -202,7 +202,8 @@ EpisodeFeedback Session::done_feedback() const {
   std::lock_guard<std::mutex> lock(mu_);
   // The last record is the observation after Done, the one before it the Done itself.
   const StepRecord* done = records_.size() >= 2 ? &records_[records_.size() - 2] : nullptr;
-  return episode_feedback(true, succeeded, done, records_.back().frame.get(),
+  const Frame* after = records_.empty() ? nullptr : records_.back().frame.get();
+  return episode_feedback(true, succeeded, done, after,
                           oracle_->objects_of(spec().goal_categories));
 }
 

@@ -56,6 +56,12 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                "head for landmarks the knowledge base says the wanted categories were found "
                "with (off by default: it cost SPL on the development split; "
                "docs/knowledge_base.md)");
+  cmd.add_option("--holder-min-paid", f->holder_min_paid,
+                 "holder lessons: exploring, pass over a receptacle whose past approaches "
+                 "brought something that satisfies the demand into view less often than this "
+                 "(0 = off; docs/knowledge_base.md)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_flag("--copy-reflection-across-houses", f->copy_reflection_across_houses,
                "let reflection entries decide in houses other than the one that wrote them "
                "(off by default: such copies cost SPL; docs/knowledge_base.md)");
@@ -147,6 +153,7 @@ core::AgentConfig agent_config_from_flags(const AgentFlags& f, bool hidden_objec
   c.stop_min_success = f.stop_min_success;
   c.reach_quantile = f.reach_quantile;
   c.exploration_prior = f.exploration_prior;
+  c.holder_min_paid = f.holder_min_paid;
   c.copy_reflection_across_houses = f.copy_reflection_across_houses;
   c.oracle_matcher = f.matcher == "oracle";
   c.train_instructions = f.train_instructions;

@@ -42,6 +42,7 @@ struct AgentFlags {
   double stop_min_success = 0.3;
   double reach_quantile = 0.5;
   bool exploration_prior = false;
+  double holder_min_paid = core::CogDdnSpec{}.holder_min_paid;
   bool copy_reflection_across_houses = false;
   std::string matcher = "learned";
   std::string train_instructions;

@@ -96,6 +96,8 @@ struct KbSnapshot::Frozen {
   mutable StopCalibration stops;
   mutable std::once_flag context_once;
   mutable ContextPrior context;
+  mutable std::once_flag holders_once;
+  mutable HolderLessons holders;
 };
 
 KbSnapshot::KbSnapshot() : KbSnapshot(RetrievalIndex{}) {}
@@ -131,6 +133,12 @@ const ContextPrior& KbSnapshot::context() const {
   std::call_once(frozen_->context_once,
                  [this] { frozen_->context = ContextPrior(frozen_->index.entries()); });
   return frozen_->context;
+}
+
+const HolderLessons& KbSnapshot::holders() const {
+  std::call_once(frozen_->holders_once,
+                 [this] { frozen_->holders = HolderLessons(frozen_->index.entries()); });
+  return frozen_->holders;
 }
 
 std::string KbSnapshot::fingerprint() const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/kb/context_prior.h"
+#include "core/kb/holder_lessons.h"
 #include "core/kb/kb_result.h"
 #include "core/kb/retrieval.h"
 #include "core/kb/stop_calibration.h"
@@ -42,6 +43,8 @@ class KbSnapshot {
   const StopCalibration& stops() const;
   // What was in view where categories were found, for the exploration prior. On first use.
   const ContextPrior& context() const;
+  // How detours to receptacles went, for passing over those that seldom pay. On first use.
+  const HolderLessons& holders() const;
 
  private:
   explicit KbSnapshot(RetrievalIndex index);
@@ -68,6 +71,7 @@ class EpisodeKb {
   // The snapshot's stop entries (an episode writes its own only when it ends).
   const StopCalibration& stops() const { return snapshot_.stops(); }
   const ContextPrior& context() const { return snapshot_.context(); }
+  const HolderLessons& holders() const { return snapshot_.holders(); }
   // Reads the shared part from a newer snapshot (a live store moved on); own entries stay.
   void set_snapshot(KbSnapshot snapshot) { snapshot_ = std::move(snapshot); }
 

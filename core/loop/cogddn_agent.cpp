@@ -57,6 +57,7 @@ void CogDdnAgent::reset(const std::string& demand, uint64_t episode_seed) {
   last_.reset();
   pending_hindrance_.reset();
   stop_.reset();
+  detour_.reset();
   rejected_tracks_.clear();
 }
 
@@ -147,6 +148,8 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     rec.matched = m->matched;
   }
   const std::optional<TargetEstimate> target = track_target(obs, dets, m->matched);
+  if (detour_)
+    judge_holder_detour(obs.step, target ? std::optional(target->category) : std::nullopt, rec);
 
   // Decide: System II after a hindrance, the rest of a correction, or System I.
   t0 = SteadyClock::now();
@@ -356,10 +359,32 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
     if (landmark)
       for (int64_t id : landmark->entries) rec.kb_consulted.push_back(id);
   }
-  ExploreInput in{demand_, view,     memory_,    obstacle_flag_,
-                  map(),   examples, candidates, landmark ? &*landmark : nullptr};
+  // Holder lessons: receptacles in view whose approaches seldom paid are passed over.
+  std::vector<HolderVerdict> passed;
+  if (spec_.kb_use != KbUse::None && spec_.holder_min_paid > 0 && !candidates.empty()) {
+    std::vector<std::string> visible;
+    for (const Detection& det : view.detections) visible.push_back(det.category);
+    passed = kb_->holders().passed(perception_input_, visible, candidates.front(),
+                                   spec_.holder_min_tries, spec_.holder_min_paid);
+  }
+  ExploreInput in{demand_,
+                  view,
+                  memory_,
+                  obstacle_flag_,
+                  map(),
+                  examples,
+                  candidates,
+                  landmark ? &*landmark : nullptr,
+                  passed.empty() ? nullptr : &passed};
   d.thought = reasoner_->explore(in);
   rec.process = StepProcess::Explore;
+  for (int64_t id : d.thought.kb_drawn) rec.kb_consulted.push_back(id);
+  if (!d.thought.approached.empty() && !d.thought.decision.empty() && !candidates.empty()) {
+    // A new detour before the last was judged: nothing came of that one.
+    if (detour_) judge_holder_detour(detour_->judge_by() + 1, std::nullopt, rec);
+    detour_ = HolderDetour{d.thought.approached, candidates.front(), s, d.thought.decision,
+                           view.obs.step};
+  }
   plan_.assign(d.thought.decision.begin(), d.thought.decision.end());
   if (!plan_.empty()) d.action = plan_.front(), plan_.pop_front();
   return d;
@@ -559,6 +584,19 @@ void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
   e.step = stop_->step;
   kb_->add(std::move(e));
   stop_.reset();
+}
+
+void CogDdnAgent::judge_holder_detour(int step, const std::optional<std::string>& found,
+                                      StepRecord& rec) {
+  const std::optional<bool> paid = judge_detour(*detour_, step, found);
+  if (!paid) return;
+  if (spec_.reflection) {
+    KbEntry e = holder_entry(*detour_, *paid, found.value_or(""), demand_);
+    if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
+    e.episode_id = spec_.episode_id;
+    if (auto id = kb_->add(std::move(e))) rec.kb_written.push_back(*id);
+  }
+  detour_.reset();
 }
 
 std::vector<KbEntry> CogDdnAgent::take_experiences() {

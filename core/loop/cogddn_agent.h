@@ -21,6 +21,7 @@
 #include "core/loop/agent.h"
 #include "core/loop/exploration_map.h"
 #include "core/loop/hindrance.h"
+#include "core/loop/holder_detour.h"
 #include "core/loop/short_term_memory.h"
 #include "core/perception/perception.h"
 #include "core/perception/track_association.h"
@@ -68,6 +69,12 @@ struct CogDdnSpec {
   // the categories looked for were found before. Off by default: on the development split
   // it cost SPL (docs/knowledge_base.md).
   bool exploration_prior = false;
+  // Holder lessons (with --kb-use exploit or all): exploring, pass over a receptacle in view
+  // once holder_min_tries past approaches to it (for the wanted category, else for anything)
+  // brought something that satisfies the demand into view at a rate below holder_min_paid;
+  // 0: off (chosen on the development splits, docs/knowledge_base.md).
+  double holder_min_paid = 0.5;
+  int holder_min_tries = 5;
   PerceptionSpec perception;
   HindranceSpec hindrance;
   // The true goal categories (--matcher oracle): separates matching from navigation errors.
@@ -168,6 +175,9 @@ class CogDdnAgent : public Agent {
                                              const std::vector<Detection>& dets,
                                              const std::vector<Match>& matched);
   void remember_outcome(Action action, bool success, const Pose& pose_after);
+  // Judges the open detour to a receptacle at `step` (`found`: what came into view) and, with
+  // reflection on, writes its holder entry.
+  void judge_holder_detour(int step, const std::optional<std::string>& found, StepRecord& rec);
 
   CogDdnSpec spec_;
   std::shared_ptr<Reasoner> reasoner_;
@@ -192,6 +202,7 @@ class CogDdnAgent : public Agent {
   std::optional<Snapshot> last_;
   std::optional<Hindrance> pending_hindrance_;
   std::optional<StopMoment> stop_;
+  std::optional<HolderDetour> detour_;  // the detour to a receptacle not yet judged
   std::set<uint32_t> rejected_tracks_;  // targets calibrated stopping refused
 };
 

@@ -12,6 +12,7 @@
 #include "core/env/frame.h"
 #include "core/kb/context_prior.h"
 #include "core/kb/entry.h"
+#include "core/kb/holder_lessons.h"
 #include "core/kb/retrieval.h"
 #include "core/loop/short_term_memory.h"
 #include "core/perception/detection.h"
@@ -73,6 +74,8 @@ struct ExploreInput {
   const std::vector<std::string>& candidates;  // T: what to look for
   // The exploration prior's suggestion: a landmark in view where T was found before.
   const LandmarkEvidence* landmark = nullptr;
+  // Receptacles in view whose past approaches seldom paid (holder lessons): pass them over.
+  const std::vector<HolderVerdict>* passed_holders = nullptr;
 };
 
 struct ExploitInput {

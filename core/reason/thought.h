@@ -41,6 +41,8 @@ struct Thought {
   std::optional<PixelBox> selected_box;  // with Done: the chosen object's 2D box
   std::vector<Exchange> exchanges;
   std::optional<int64_t> kb_entry;  // the knowledge-base entry that decided, if any
+  std::vector<int64_t> kb_drawn;    // other entries the decision drew on (named in R)
+  std::string approached;           // explore: the receptacle the plan goes closer to ("" none)
   bool failed = false;              // the reasoner could not decide (model down, no fallback)
 };
 

@@ -17,6 +17,7 @@ Json agent_config_to_json(const AgentConfig& c) {
             {"stop_min_success", c.stop_min_success},
             {"reach_quantile", c.reach_quantile},
             {"exploration_prior", c.exploration_prior},
+            {"holder_min_paid", c.holder_min_paid},
             {"copy_reflection_across_houses", c.copy_reflection_across_houses},
             {"matcher", c.oracle_matcher ? "oracle" : "learned"},
             {"train_instructions",
@@ -80,6 +81,7 @@ Result<AgentConfig> agent_config_from_json(const JsonView& j) {
     if (auto v = j.get("stop_min_success")) c.stop_min_success = v->number_in(0, 1);
     if (auto v = j.get("reach_quantile")) c.reach_quantile = v->number_in(0, 1);
     if (auto v = j.get("exploration_prior")) c.exploration_prior = v->boolean();
+    if (auto v = j.get("holder_min_paid")) c.holder_min_paid = v->number_in(0, 1);
     if (auto v = j.get("copy_reflection_across_houses"))
       c.copy_reflection_across_houses = v->boolean();
     if (auto v = j.get("matcher")) {

@@ -48,6 +48,7 @@ Result<std::unique_ptr<Agent>> make_agent(const AgentConfig& config, const Agent
   spec.stop_min_success = config.stop_min_success;
   spec.reach_quantile = config.reach_quantile;
   spec.exploration_prior = config.exploration_prior;
+  spec.holder_min_paid = config.holder_min_paid;
   spec.copy_reflection_across_houses = config.copy_reflection_across_houses;
   spec.perception = config.perception;
   if (config.oracle_matcher) spec.oracle_categories = ctx.goal_categories;

@@ -11,6 +11,8 @@
 
 #include "core/common/rng.h"
 #include "core/kb/entry.h"
+#include "core/kb/snapshot.h"
+#include "core/kb/store.h"
 
 namespace cogddn::test {
 
@@ -78,6 +80,27 @@ inline core::KbEntry random_kb_entry(core::Rng& rng, core::KbProcess process) {
   e.decision = {process == core::KbProcess::Exploit ? core::Action::MoveAhead
                                                     : core::Action::RotateLeft};
   return e;
+}
+
+// Entries inserted into a fresh store (which assigns their ids) and frozen as an evaluation
+// freezes its knowledge base; the store's file is gone again when this returns. Empty (and
+// a test failure recorded by the caller's checks) when the store refuses them.
+struct FrozenKb {
+  core::KbSnapshot snapshot;
+  std::vector<int64_t> ids;
+};
+inline FrozenKb store_and_freeze(const std::vector<core::KbEntry>& entries) {
+  TempDir dir;
+  FrozenKb out;
+  auto store = core::KbStore::open(dir.file("kb.sqlite"));
+  if (!store.ok()) return out;
+  auto ids = (*store)->insert_batch(entries);
+  if (!ids.ok()) return out;
+  auto snapshot = core::KbSnapshot::load(**store);
+  if (!snapshot.ok()) return out;
+  out.ids = *ids;
+  out.snapshot = *snapshot;
+  return out;
 }
 
 }  // namespace cogddn::test

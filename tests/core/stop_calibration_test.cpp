@@ -17,6 +17,7 @@
 #include "core/reason/builtin/geometry_text.h"
 #include "core/runtime/agent_factory.h"
 #include "tests/core/fake_environment.h"
+#include "tests/core/kb_test_support.h"
 
 namespace cogddn::core {
 namespace {
@@ -76,32 +77,7 @@ CogDdnAgent mug_agent(KbReader kb, bool exploration_prior = false,
   return CogDdnAgent(spec, std::make_shared<BuiltinReasoner>(*m), std::move(kb));
 }
 
-// Entries inserted into a fresh store (which assigns their ids) and frozen as an evaluation
-// freezes its knowledge base; the store's file is gone again when this returns.
-struct Frozen {
-  KbSnapshot snapshot;
-  std::vector<int64_t> ids;
-};
-Frozen store_and_freeze(const std::vector<KbEntry>& entries) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("cogddn_stops_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  Frozen out;
-  {
-    auto store = KbStore::open((dir / "kb.sqlite").string());
-    EXPECT_TRUE(store.ok());
-    if (!store.ok()) return out;
-    auto ids = (*store)->insert_batch(entries);
-    EXPECT_TRUE(ids.ok());
-    if (ids.ok()) out.ids = *ids;
-    auto snapshot = KbSnapshot::load(**store);
-    EXPECT_TRUE(snapshot.ok());
-    if (snapshot.ok()) out.snapshot = *snapshot;
-  }
-  fs::remove_all(dir);
-  return out;
-}
+using test::store_and_freeze;
 
 // Decides and acts until Done; the records.
 std::vector<StepRecord> drive_to_done(Agent& agent, Environment& env) {
@@ -162,7 +138,7 @@ Replayed stop_then_meet_again(bool succeeded, int episodes) {
     written.push_back(one->stop);
   }
 
-  const Frozen kb = store_and_freeze(written);
+  const test::FrozenKb kb = store_and_freeze(written);
   out.entry_ids = kb.ids;
   out.written = written;
   CogDdnAgent wiser = mug_agent(kb.snapshot);
@@ -269,7 +245,7 @@ OpenDone open_done() {
 StepRecord decide_at_done(const OpenDone& d, const std::vector<KbEntry>& stops,
                           std::vector<int64_t>* ids,
                           double reach_quantile = CogDdnSpec{}.reach_quantile) {
-  const Frozen kb = store_and_freeze(stops);
+  const test::FrozenKb kb = store_and_freeze(stops);
   if (ids) *ids = kb.ids;
   CogDdnAgent agent = mug_agent(kb.snapshot, false, reach_quantile);
   agent.reset("I want a hot drink", 1);
@@ -456,7 +432,7 @@ TEST(ExplorationPrior, HeadsForALandmarkWhereTheGoalWasFoundAndSaysWhy) {
     elsewhere.tags.push_back(context_tag("Bed"));
     finds.push_back(elsewhere);
   }
-  const Frozen kb = store_and_freeze(finds);
+  const test::FrozenKb kb = store_and_freeze(finds);
   ASSERT_EQ(kb.ids.size(), finds.size());
   auto plan_with = [&](bool prior) {
     CogDdnAgent agent = mug_agent(kb.snapshot, prior);

@@ -68,7 +68,26 @@ std::string describe_view(const ExploreContext& ctx) {
          (ctx.obstacle_flag ? ". My last move was blocked." : ".");
 }
 
-// Step 2: a receptacle that often holds what is wanted is worth a closer look.
+// Newly arrived somewhere (or at the start), or in the middle of looking around, unblocked.
+bool due_to_scan(const ExploreContext& ctx, const ExploreParams& p) {
+  const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
+  const int scan_deg = p.scan_rotations * p.rotate_step_deg;
+  const bool arrived =
+      moves_since_scan(ctx.memory) >= p.scan_after_moves || ctx.memory.items().empty();
+  return !ctx.obstacle_flag && (arrived || (std::abs(turned) > 0 && std::abs(turned) < scan_deg &&
+                                            moves_since_scan(ctx.memory) == 0));
+}
+
+// The holder lesson about `category`, if one says its approaches seldom paid.
+const HolderVerdict* seldom_paid(const ExploreContext& ctx, const std::string& category) {
+  if (!ctx.passed_holders) return nullptr;
+  for (const HolderVerdict& v : *ctx.passed_holders)
+    if (v.receptacle == category) return &v;
+  return nullptr;
+}
+
+// Step 2: a receptacle that often holds what is wanted is worth a closer look; but where the
+// knowledge base says going closer to one seldom paid, only after looking around here.
 bool approach_likely_holder(const ExploreContext& ctx, const ExploreParams& p,
                             const std::string& why, Thought& t) {
   std::vector<Action>& plan = t.decision;
@@ -79,6 +98,22 @@ bool approach_likely_holder(const ExploreContext& ctx, const ExploreParams& p,
         (!holder || d.distance_m < holder->distance_m))
       holder = &d;
   if (!holder || ctx.obstacle_flag) return false;
+  const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
+  if (const HolderVerdict* v = seldom_paid(ctx, holder->category); v && due_to_scan(ctx, p)) {
+    const HolderEvidence& ev = v->evidence;
+    append(plan, turned < 0 ? Action::RotateLeft : Action::RotateRight, 3);
+    t.reasoning =
+        why + "A " + holder->category + " " + describe_bearing(holder->bearing_deg) +
+        " often holds a " + ctx.candidates.front() + ", but going closer to one " +
+        "brought something that satisfies " +
+        (ev.per_category ? "a want for a " + ctx.candidates.front() : std::string("a demand")) +
+        " into view in only " + std::to_string(ev.paid) + " of " + std::to_string(ev.count()) +
+        " past tries (" + entry_ids_text(ev.entries) + "), so I look around here first (turned " +
+        std::to_string(std::abs(turned)) + " deg so far).";
+    t.kb_drawn = ev.entries;
+    return true;
+  }
+  t.approached = holder->category;
   const auto turn = turn_towards(holder->bearing_deg, p.rotate_step_deg);
   plan.insert(plan.end(), turn.begin(), turn.end());
   append(plan, Action::MoveAhead,
@@ -161,13 +196,8 @@ bool head_for_frontier(const ExploreContext& ctx, const ExploreParams& p, const 
 // Step 4: look around when newly arrived somewhere (or at the start), unless blocked.
 bool scan_if_arrived(const ExploreContext& ctx, const ExploreParams& p, const std::string& why,
                      Thought& t) {
+  if (!due_to_scan(ctx, p)) return false;
   const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
-  const int scan_deg = p.scan_rotations * p.rotate_step_deg;
-  const bool arrived =
-      moves_since_scan(ctx.memory) >= p.scan_after_moves || ctx.memory.items().empty();
-  if (ctx.obstacle_flag || !(arrived || (std::abs(turned) > 0 && std::abs(turned) < scan_deg &&
-                                         moves_since_scan(ctx.memory) == 0)))
-    return false;
   const Action dir = turned < 0 ? Action::RotateLeft : Action::RotateRight;
   append(t.decision, dir, 3);
   t.reasoning = why + "I have not looked around here yet (turned " +

@@ -12,6 +12,7 @@
 #include "core/agent/pose.h"
 #include "core/catalog/category_table.h"
 #include "core/kb/context_prior.h"
+#include "core/kb/holder_lessons.h"
 #include "core/loop/exploration_map.h"
 #include "core/loop/short_term_memory.h"
 #include "core/perception/detection.h"
@@ -41,7 +42,8 @@ struct ExploreContext {
   const ExplorationMap* map = nullptr;
   const std::vector<std::string>& candidates;  // T, best first
   const CategoryTable& table;
-  const LandmarkEvidence* landmark = nullptr;  // the exploration prior's suggestion
+  const LandmarkEvidence* landmark = nullptr;                  // the exploration prior's suggestion
+  const std::vector<HolderVerdict>* passed_holders = nullptr;  // receptacles to pass over
 };
 
 // A plan S (several actions) with D and R explaining it.

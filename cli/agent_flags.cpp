@@ -57,9 +57,9 @@ std::shared_ptr<AgentFlags> add_agent_flags(CLI::App& cmd) {
                "with (off by default: it cost SPL on the development split; "
                "docs/knowledge_base.md)");
   cmd.add_option("--holder-min-paid", f->holder_min_paid,
-                 "holder lessons: exploring, pass over a receptacle whose past approaches "
-                 "brought something that satisfies the demand into view less often than this "
-                 "(0 = off; docs/knowledge_base.md)")
+                 "holder lessons: exploring, look around before going closer to a receptacle "
+                 "whose past approaches brought something that satisfies the demand into view "
+                 "less often than this (0 = off; docs/knowledge_base.md)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd.add_flag("--copy-reflection-across-houses", f->copy_reflection_across_houses,

@@ -78,10 +78,10 @@ HolderEvidence HolderLessons::evidence(const std::string& perception, const std:
   return out;
 }
 
-std::vector<HolderVerdict> HolderLessons::passed(const std::string& perception,
-                                                 const std::vector<std::string>& visible,
-                                                 const std::string& wanted, int min_tries,
-                                                 double min_paid) const {
+std::vector<HolderVerdict> HolderLessons::seldom_paid(const std::string& perception,
+                                                      const std::vector<std::string>& visible,
+                                                      const std::string& wanted, int min_tries,
+                                                      double min_paid) const {
   std::vector<HolderVerdict> out;
   for (const std::string& c : visible) {
     if (std::any_of(out.begin(), out.end(), [&](const auto& v) { return v.receptacle == c; }))

@@ -4,8 +4,8 @@
 // process writes whether anything that satisfied the demand came into view: a holder entry
 // (an explore situation, tags "holder", "holder-paid" or "holder-unpaid", "holder:Sofa" and
 // "wanted:LightSwitch"). Before the next such detour the fast process asks how approaches
-// to that receptacle went, for that category or else for anything, and passes over a
-// receptacle whose approaches seldom paid (docs/knowledge_base.md).
+// to that receptacle went, for that category or else for anything, and looks around first
+// where they seldom paid (docs/knowledge_base.md).
 #pragma once
 
 #include <cstdint>
@@ -63,10 +63,10 @@ class HolderLessons {
                           const std::string& wanted, int min_tries) const;
   // The receptacles among `visible` whose approaches (evidence() with `min_tries`) paid at a
   // rate below `min_paid`, in the order first seen.
-  std::vector<HolderVerdict> passed(const std::string& perception,
-                                    const std::vector<std::string>& visible,
-                                    const std::string& wanted, int min_tries,
-                                    double min_paid) const;
+  std::vector<HolderVerdict> seldom_paid(const std::string& perception,
+                                         const std::vector<std::string>& visible,
+                                         const std::string& wanted, int min_tries,
+                                         double min_paid) const;
   size_t size() const { return size_; }
 
  private:

@@ -43,7 +43,8 @@ class KbSnapshot {
   const StopCalibration& stops() const;
   // What was in view where categories were found, for the exploration prior. On first use.
   const ContextPrior& context() const;
-  // How detours to receptacles went, for passing over those that seldom pay. On first use.
+  // How detours to receptacles went, for looking around before those that seldom pay. On
+  // first use.
   const HolderLessons& holders() const;
 
  private:

@@ -148,8 +148,11 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     rec.matched = m->matched;
   }
   const std::optional<TargetEstimate> target = track_target(obs, dets, m->matched);
-  if (detour_)
-    judge_holder_detour(obs.step, target ? std::optional(target->category) : std::nullopt, rec);
+  if (detour_) {
+    const auto found = target ? std::optional(target->category) : std::nullopt;
+    if (const std::optional<bool> paid = judge_detour(*detour_, obs.step, found))
+      close_detour(*paid, found.value_or(""), rec);
+  }
 
   // Decide: System II after a hindrance, the rest of a correction, or System I.
   t0 = SteadyClock::now();
@@ -359,13 +362,13 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
     if (landmark)
       for (int64_t id : landmark->entries) rec.kb_consulted.push_back(id);
   }
-  // Holder lessons: receptacles in view whose approaches seldom paid are passed over.
-  std::vector<HolderVerdict> passed;
+  // Holder lessons: receptacles in view whose approaches seldom paid.
+  std::vector<HolderVerdict> seldom_paid;
   if (spec_.kb_use != KbUse::None && spec_.holder_min_paid > 0 && !candidates.empty()) {
     std::vector<std::string> visible;
     for (const Detection& det : view.detections) visible.push_back(det.category);
-    passed = kb_->holders().passed(perception_input_, visible, candidates.front(),
-                                   spec_.holder_min_tries, spec_.holder_min_paid);
+    seldom_paid = kb_->holders().seldom_paid(perception_input_, visible, candidates.front(),
+                                             spec_.holder_min_tries, spec_.holder_min_paid);
   }
   ExploreInput in{demand_,
                   view,
@@ -375,13 +378,13 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
                   examples,
                   candidates,
                   landmark ? &*landmark : nullptr,
-                  passed.empty() ? nullptr : &passed};
+                  seldom_paid.empty() ? nullptr : &seldom_paid};
   d.thought = reasoner_->explore(in);
   rec.process = StepProcess::Explore;
   for (int64_t id : d.thought.kb_drawn) rec.kb_consulted.push_back(id);
   if (!d.thought.approached.empty() && !d.thought.decision.empty() && !candidates.empty()) {
     // A new detour before the last was judged: nothing came of that one.
-    if (detour_) judge_holder_detour(detour_->judge_by() + 1, std::nullopt, rec);
+    if (detour_) close_detour(false, "", rec);
     detour_ = HolderDetour{d.thought.approached, candidates.front(), s, d.thought.decision,
                            view.obs.step};
   }
@@ -586,12 +589,9 @@ void CogDdnAgent::observe_outcome(const EpisodeFeedback& f) {
   stop_.reset();
 }
 
-void CogDdnAgent::judge_holder_detour(int step, const std::optional<std::string>& found,
-                                      StepRecord& rec) {
-  const std::optional<bool> paid = judge_detour(*detour_, step, found);
-  if (!paid) return;
+void CogDdnAgent::close_detour(bool paid, const std::string& found, StepRecord& rec) {
   if (spec_.reflection) {
-    KbEntry e = holder_entry(*detour_, *paid, found.value_or(""), demand_);
+    KbEntry e = holder_entry(*detour_, paid, found, demand_);
     if (!spec_.house.empty()) e.tags.push_back(house_tag(spec_.house));
     e.episode_id = spec_.episode_id;
     if (auto id = kb_->add(std::move(e))) rec.kb_written.push_back(*id);

@@ -69,10 +69,11 @@ struct CogDdnSpec {
   // the categories looked for were found before. Off by default: on the development split
   // it cost SPL (docs/knowledge_base.md).
   bool exploration_prior = false;
-  // Holder lessons (with --kb-use exploit or all): exploring, pass over a receptacle in view
-  // once holder_min_tries past approaches to it (for the wanted category, else for anything)
-  // brought something that satisfies the demand into view at a rate below holder_min_paid;
-  // 0: off (chosen on the development splits, docs/knowledge_base.md).
+  // Holder lessons (with --kb-use exploit or all): exploring, look around (when due to) before
+  // going closer to a receptacle once holder_min_tries past approaches to it (for the wanted
+  // category, else for anything) brought something that satisfies the demand into view at a
+  // rate below holder_min_paid; 0: off (chosen on the development splits,
+  // docs/knowledge_base.md).
   double holder_min_paid = 0.5;
   int holder_min_tries = 5;
   PerceptionSpec perception;
@@ -175,9 +176,9 @@ class CogDdnAgent : public Agent {
                                              const std::vector<Detection>& dets,
                                              const std::vector<Match>& matched);
   void remember_outcome(Action action, bool success, const Pose& pose_after);
-  // Judges the open detour to a receptacle at `step` (`found`: what came into view) and, with
-  // reflection on, writes its holder entry.
-  void judge_holder_detour(int step, const std::optional<std::string>& found, StepRecord& rec);
+  // Ends the open detour to a receptacle, `paid` or not (`found`: what came into view), and
+  // with reflection on writes its holder entry.
+  void close_detour(bool paid, const std::string& found, StepRecord& rec);
 
   CogDdnSpec spec_;
   std::shared_ptr<Reasoner> reasoner_;

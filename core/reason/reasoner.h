@@ -74,8 +74,8 @@ struct ExploreInput {
   const std::vector<std::string>& candidates;  // T: what to look for
   // The exploration prior's suggestion: a landmark in view where T was found before.
   const LandmarkEvidence* landmark = nullptr;
-  // Receptacles in view whose past approaches seldom paid (holder lessons): pass them over.
-  const std::vector<HolderVerdict>* passed_holders = nullptr;
+  // Receptacles in view whose past approaches seldom paid (holder lessons): look around first.
+  const std::vector<HolderVerdict>* seldom_paid_holders = nullptr;
 };
 
 struct ExploitInput {

@@ -52,10 +52,11 @@ TEST(HolderLessons, AWantedCategoryHasItsOwnTriesOnceThereAreEnoughElseAllArePoo
   EXPECT_NEAR(pooled.paid_rate(), 2.0 / 6.0, 1e-12);
   EXPECT_EQ(l.evidence("RGB", "CounterTop", "Mug", 5).count(), 0);  // too few tries either way
 
-  const auto passed = l.passed("RGB", {"Sofa", "CounterTop", "CounterTop", "Bed"}, "Apple", 2, 0.3);
-  ASSERT_EQ(passed.size(), 1u);  // the Sofa's 1 try is too few, the Bed has none
-  EXPECT_EQ(passed[0].receptacle, "CounterTop");
-  EXPECT_EQ(passed[0].evidence.unpaid, 2);
+  const auto seldom =
+      l.seldom_paid("RGB", {"Sofa", "CounterTop", "CounterTop", "Bed"}, "Apple", 2, 0.3);
+  ASSERT_EQ(seldom.size(), 1u);  // the Sofa's 1 try is too few, the Bed has none
+  EXPECT_EQ(seldom[0].receptacle, "CounterTop");
+  EXPECT_EQ(seldom[0].evidence.unpaid, 2);
 }
 
 TEST(HolderLessons, ADetourIsPaidByAMatchUntilItsLookAroundIsOver) {

@@ -95,7 +95,7 @@ Thought BuiltinReasoner::explore(const ExploreInput& in) {
                        in.view.obs.pose,   in.memory,
                        in.obstacle_flag,   in.map,
                        in.candidates,      *table_,
-                       in.landmark,        in.passed_holders};
+                       in.landmark,        in.seldom_paid_holders};
     t = explore_plan(ctx, spec_.explore);
   }
   t.exchanges.push_back(builtin_exchange(

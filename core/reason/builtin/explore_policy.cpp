@@ -79,9 +79,9 @@ bool due_to_scan(const ExploreContext& ctx, const ExploreParams& p) {
 }
 
 // The holder lesson about `category`, if one says its approaches seldom paid.
-const HolderVerdict* seldom_paid(const ExploreContext& ctx, const std::string& category) {
-  if (!ctx.passed_holders) return nullptr;
-  for (const HolderVerdict& v : *ctx.passed_holders)
+const HolderVerdict* lesson_about(const ExploreContext& ctx, const std::string& category) {
+  if (!ctx.seldom_paid_holders) return nullptr;
+  for (const HolderVerdict& v : *ctx.seldom_paid_holders)
     if (v.receptacle == category) return &v;
   return nullptr;
 }
@@ -99,7 +99,7 @@ bool approach_likely_holder(const ExploreContext& ctx, const ExploreParams& p,
       holder = &d;
   if (!holder || ctx.obstacle_flag) return false;
   const int turned = ctx.memory.rotation_since_move_deg(p.rotate_step_deg);
-  if (const HolderVerdict* v = seldom_paid(ctx, holder->category); v && due_to_scan(ctx, p)) {
+  if (const HolderVerdict* v = lesson_about(ctx, holder->category); v && due_to_scan(ctx, p)) {
     const HolderEvidence& ev = v->evidence;
     append(plan, turned < 0 ? Action::RotateLeft : Action::RotateRight, 3);
     t.reasoning =

@@ -42,8 +42,8 @@ struct ExploreContext {
   const ExplorationMap* map = nullptr;
   const std::vector<std::string>& candidates;  // T, best first
   const CategoryTable& table;
-  const LandmarkEvidence* landmark = nullptr;                  // the exploration prior's suggestion
-  const std::vector<HolderVerdict>* passed_holders = nullptr;  // receptacles to pass over
+  const LandmarkEvidence* landmark = nullptr;  // the exploration prior's suggestion
+  const std::vector<HolderVerdict>* seldom_paid_holders = nullptr;  // (holder lessons)
 };
 
 // A plan S (several actions) with D and R explaining it.

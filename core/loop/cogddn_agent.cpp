@@ -351,11 +351,11 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
   const Situation s = make_situation(KbProcess::Explore, view.free_space, view.obs.pose,
                                      std::nullopt, obstacle_flag_, perception_input_);
   const std::vector<KbMatch> examples = consult_kb(KbProcess::Explore, s, rec);
+  std::vector<std::string> visible;
+  for (const Detection& det : view.detections) visible.push_back(det.category);
   // The exploration prior: a landmark in view where what is wanted was found before.
   std::optional<LandmarkEvidence> landmark;
   if (spec_.kb_use != KbUse::None && spec_.exploration_prior) {
-    std::vector<std::string> visible;
-    for (const Detection& det : view.detections) visible.push_back(det.category);
     const size_t shown = std::min<size_t>(candidates.size(), 4);
     landmark = kb_->context().best(perception_input_,
                                    {candidates.begin(), candidates.begin() + long(shown)}, visible);
@@ -364,12 +364,9 @@ CogDdnAgent::Decision CogDdnAgent::explore(const View& view,
   }
   // Holder lessons: receptacles in view whose approaches seldom paid.
   std::vector<HolderVerdict> seldom_paid;
-  if (spec_.kb_use != KbUse::None && spec_.holder_min_paid > 0 && !candidates.empty()) {
-    std::vector<std::string> visible;
-    for (const Detection& det : view.detections) visible.push_back(det.category);
+  if (spec_.kb_use != KbUse::None && spec_.holder_min_paid > 0 && !candidates.empty())
     seldom_paid = kb_->holders().seldom_paid(perception_input_, visible, candidates.front(),
                                              spec_.holder_min_tries, spec_.holder_min_paid);
-  }
   ExploreInput in{demand_,
                   view,
                   memory_,

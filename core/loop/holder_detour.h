@@ -11,11 +11,12 @@
 
 #include "core/agent/action.h"
 #include "core/kb/entry.h"
+#include "core/reason/builtin/explore_policy.h"
 
 namespace cogddn::core {
 
 // Steps after the plan during which a match still counts: the look around on arrival.
-inline constexpr int kHolderLookSteps = 9;
+inline constexpr int kHolderLookSteps = ExploreParams{}.scan_rotations;
 
 struct HolderDetour {
   std::string receptacle, wanted;

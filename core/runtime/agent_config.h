@@ -25,8 +25,8 @@ struct AgentConfig {
   double stop_min_success = 0.3;   // calibrated stopping (cogddn_agent.h); 0 = off
   double reach_quantile = 0.5;     // calibrated reach (cogddn_agent.h); 0 = off
   bool exploration_prior = false;  // the learned exploration prior (cogddn_agent.h)
-  double holder_min_paid =
-      CogDdnSpec{}.holder_min_paid;            // holder lessons (cogddn_agent.h); 0 = off
+  // Holder lessons (cogddn_agent.h); 0 = off.
+  double holder_min_paid = CogDdnSpec{}.holder_min_paid;
   bool copy_reflection_across_houses = false;  // kb/transfer.h
   bool oracle_matcher = false;                 // --matcher oracle
   // What the matcher learns from: a DDN-format file or demands.json:part; "" = the

@@ -25,6 +25,9 @@
 #                                           # ... on houses the detector never trained on
 #                                           # (it trained on gen:0-199) and the study never
 #                                           # reports: their approaches fail as the unseen ones'
+#   TRAIN_SEED=121 RESULTS=... scripts/reflection_study.sh
+#                                           # another draw of the rounds' training episodes
+#                                           # (SEED still draws the expert base and the test)
 #
 # Needs a built cogddn and DDN's instruction files (DDN=..., by default ../shared/data/ddn).
 set -euo pipefail
@@ -40,6 +43,7 @@ TRAIN_EPISODES=${TRAIN_EPISODES:-200}  # per reflection round
 TEST_EPISODES=${TEST_EPISODES:-800}
 KB_EPISODES=${KB_EPISODES:-300}
 SEED=${SEED:-21}
+TRAIN_SEED=${TRAIN_SEED:-$SEED}  # round r draws its training episodes with TRAIN_SEED + r
 AGENT=(--perception learned --modality rgb ${AGENT_FLAGS:-})
 TRAIN_SCENES=gen:0-149
 
@@ -114,7 +118,7 @@ for round in $(seq 1 "$ROUNDS"); do
   step "reflection round $round/$ROUNDS: $TRAIN_EPISODES episodes in $TRAIN_SCENES, then the test"
   study_eval "$WORK/train_$round" --cells seen-seen --seen-scenes "$TRAIN_SCENES" \
     --seen-instructions "$WORK/instructions_train.json" --episodes "$TRAIN_EPISODES" \
-    --seed "$((SEED + round))" --kb "$WORK/kb_$((round - 1)).sqlite" --label "round $round"
+    --seed "$((TRAIN_SEED + round))" --kb "$WORK/kb_$((round - 1)).sqlite" --label "round $round"
   [ -f "$WORK/kb_$round.sqlite" ] || cp "$WORK/train_$round/kb.sqlite" "$WORK/kb_$round.sqlite"
   study_eval "$WORK/test_$round" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
     --kb "$WORK/kb_$round.sqlite" --label "after round $round"

@@ -5,6 +5,9 @@ summary.json or compare.json the evaluation commands wrote.
 
 results/reflection_study/summary.json   the curve, both paired comparisons, the causes
 results/reflection_study/table.md       what the README shows between its markers
+results/reflection_study/replicates/    with --replicate NAME: the same study with another draw
+                                        of the rounds' training episodes (NAME.json); the table
+                                        lists every replicate under the main study
 """
 
 import argparse
@@ -71,7 +74,7 @@ def causes_table(before, after):
     return lines
 
 
-def markdown(s):
+def markdown(s, replicates=()):
     curve, rounds = s["curve"], s["rounds"]
     test_cell = CELL_NAMES.get(curve[0]["test"]["cell"], curve[0]["test"]["cell"])
     n = curve[0]["test"]["episodes"]
@@ -106,7 +109,26 @@ def markdown(s):
                "(`core/loop/failure_cause.h`):", ""]
     md += causes_table(curve[0]["test"], curve[-1]["test"])
     md += ["", f"The study took {s['minutes']} min here (2 cores)."]
+    if replicates:
+        md += ["", "The same study with another draw of the rounds' training episodes "
+                   "(`TRAIN_SEED=... scripts/reflection_study.sh`; the expert base and the "
+                   f"{test_cell} episodes stay the same, and with them the before and "
+                   f"no-knowledge-base runs): {test_cell} SPL by round, and after {rounds} "
+                   "rounds against before and against no knowledge base (paired, as above):", "",
+               "| Training seed | " + " | ".join(f"SPL {p['round']}" for p in curve) +
+               " | SPL after - before | NSR after - before (McNemar p) | SPL after - no KB |",
+               "|---:|" + "---:|" * len(curve) + "---|---|---|"]
+        for r in [s, *replicates]:
+            b, k = r["after_vs_before"], r["after_vs_no_kb"]
+            md.append(f"| {r['train_seed']} | " +
+                      " | ".join(pct(p["test"]["spl"]) for p in r["curve"]) +
+                      f" | {ci_text(b['spl'])} | {ci_text(b['nsr'])} ({p_text(b['nsr']['mcnemar_p'])})"
+                      f" | {ci_text(k['spl'])} |")
     return "\n".join(md) + "\n"
+
+
+def ci_text(r):
+    return f"{signed(r['diff'])} [{signed(r['ci'][0])}, {signed(r['ci'][1])}]"
 
 
 def replace_section(readme_path, section):
@@ -118,31 +140,48 @@ def replace_section(readme_path, section):
     open(readme_path, "w").write(pattern.sub(lambda _: begin + section + end, text))
 
 
+def study(work, rounds, sha, train_seed, minutes):
+    curve = []
+    for r in range(rounds + 1):
+        train = point(load(f"{work}/train_{r}/summary.json")) if r > 0 else None
+        curve.append({"round": r, "train": train,
+                      "test": point(load(f"{work}/test_{r}/summary.json"))})
+    return {"format": "cogddn-reflection-study", "version": 1, "rounds": rounds,
+            "episodes_sha256": sha, "train_seed": train_seed, "curve": curve,
+            "no_kb": point(load(f"{work}/test_no_kb/summary.json")),
+            "after_vs_before": comparison(f"{work}/compare_rounds/compare.json"),
+            "after_vs_no_kb": comparison(f"{work}/compare_no_kb/compare.json"),
+            "minutes": minutes}
+
+
+def write_json(path, value):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(json.dumps(value, indent=1) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--work", required=True)
     ap.add_argument("--results", required=True)
     ap.add_argument("--rounds", type=int, required=True)
     ap.add_argument("--minutes", type=int, required=True)
+    ap.add_argument("--train-seed", type=int, default=21)
+    ap.add_argument("--replicate", help="write replicates/NAME.json; keep the main study")
     ap.add_argument("--readme", default="README.md")
     a = ap.parse_args()
-    curve = []
-    for r in range(a.rounds + 1):
-        train = point(load(f"{a.work}/train_{r}/summary.json")) if r > 0 else None
-        curve.append({"round": r, "train": train,
-                      "test": point(load(f"{a.work}/test_{r}/summary.json"))})
     with open(f"{a.results}/episodes.sha256") as f:
         sha = f.read().split()[0]
-    s = {"format": "cogddn-reflection-study", "version": 1, "rounds": a.rounds,
-         "episodes_sha256": sha, "curve": curve,
-         "no_kb": point(load(f"{a.work}/test_no_kb/summary.json")),
-         "after_vs_before": comparison(f"{a.work}/compare_rounds/compare.json"),
-         "after_vs_no_kb": comparison(f"{a.work}/compare_no_kb/compare.json"),
-         "minutes": a.minutes}
-    os.makedirs(a.results, exist_ok=True)
-    with open(f"{a.results}/summary.json", "w") as f:
-        f.write(json.dumps(s, indent=1) + "\n")
-    md = markdown(s)
+    s = study(a.work, a.rounds, sha, a.train_seed, a.minutes)
+    rep_dir = f"{a.results}/replicates"
+    if a.replicate:
+        write_json(f"{rep_dir}/{a.replicate}.json", s)
+        s = load(f"{a.results}/summary.json")
+    else:
+        write_json(f"{a.results}/summary.json", s)
+    names = sorted(os.listdir(rep_dir)) if os.path.isdir(rep_dir) else []
+    replicates = [load(f"{rep_dir}/{n}") for n in names if n.endswith(".json")]
+    md = markdown(s, replicates)
     with open(f"{a.results}/table.md", "w") as f:
         f.write(md)
     replace_section(a.readme, md)

@@ -25,9 +25,10 @@
 #                                           # ... on houses the detector never trained on
 #                                           # (it trained on gen:0-199) and the study never
 #                                           # reports: their approaches fail as the unseen ones'
-#   TRAIN_SEED=121 RESULTS=... scripts/reflection_study.sh
+#   TRAIN_SEED=121 scripts/reflection_study.sh
 #                                           # another draw of the rounds' training episodes
-#                                           # (SEED still draws the expert base and the test)
+#                                           # (SEED still draws the expert base and the test),
+#                                           # listed under the main study in the README
 #
 # Needs a built cogddn and DDN's instruction files (DDN=..., by default ../shared/data/ddn).
 set -euo pipefail
@@ -137,5 +138,7 @@ step "paired comparisons"
 [ -n "${DEV:-}" ] && { cat "$WORK/compare_rounds/compare.md"; exit 0; }
 
 step "results/ and the README"
+replicate=()  # another draw of the training episodes is listed under the main study
+[ "$TRAIN_SEED" = "$SEED" ] || replicate=(--replicate "train_seed_$TRAIN_SEED")
 python3 scripts/reflection_study.py --work "$WORK" --results "$RESULTS" --rounds "$ROUNDS" \
-  --minutes "$(( ($(date +%s) - started + 59) / 60 ))"
+  --minutes "$(( ($(date +%s) - started + 59) / 60 ))" --train-seed "$TRAIN_SEED" "${replicate[@]}"

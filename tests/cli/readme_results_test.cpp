@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -157,6 +158,38 @@ TEST(ReadmeResults, TheReflectionStudyIsTheCommittedOne) {
                                signed_pct(r["ci"][0]) + ", " + signed_pct(r["ci"][1]) + "] |";
       EXPECT_NE(section.find(want), std::string::npos) << key << ": " << want;
     }
+  }
+}
+
+std::string ci_text(const Json& r) {
+  return signed_pct(r["diff"]) + " [" + signed_pct(r["ci"][0]) + ", " + signed_pct(r["ci"][1]) +
+         "]";
+}
+
+// Each replicate (another draw of the rounds' training episodes) has its line under the main
+// study, and so does the main study itself, with the SPL curve and the paired differences.
+TEST(ReadmeResults, TheReflectionStudyReplicatesAreTheCommittedOnes) {
+  const std::string section = readme_section("reflection-study");
+  const std::string dir = kRoot + "/results/reflection_study/replicates";
+  std::vector<Json> studies = {
+      Json::parse(test::read_file_text(kRoot + "/results/reflection_study/summary.json"))};
+  if (std::filesystem::is_directory(dir))
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+      if (f.path().extension() == ".json")
+        studies.push_back(Json::parse(test::read_file_text(f.path().string())));
+  if (studies.size() == 1) GTEST_SKIP() << "no replicates committed";
+  for (const Json& s : studies) {
+    const std::string seed = std::to_string(s["train_seed"].get<int>());
+    const std::vector<std::string> cells = line_cells(section, seed);
+    ASSERT_EQ(cells.size(), s["curve"].size() + 4) << "no full line for training seed " << seed;
+    for (size_t r = 0; r < s["curve"].size(); ++r)
+      EXPECT_EQ(cells[1 + r], pct(s["curve"][r]["test"]["spl"])) << seed << ", round " << r;
+    const size_t k = s["curve"].size() + 1;
+    EXPECT_EQ(cells[k], ci_text(s["after_vs_before"]["spl"])) << seed;
+    EXPECT_EQ(cells[k + 1].substr(0, ci_text(s["after_vs_before"]["nsr"]).size()),
+              ci_text(s["after_vs_before"]["nsr"]))
+        << seed;
+    EXPECT_EQ(cells[k + 2], ci_text(s["after_vs_no_kb"]["spl"])) << seed;
   }
 }
 

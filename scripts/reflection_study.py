@@ -16,6 +16,10 @@ import os
 import re
 
 CELL_NAMES = {"seen-seen": "S/S", "unseen-unseen": "U/U"}
+# The lesson ablations reflection_study.sh runs: folder suffix, what is off, the flag.
+LESSONS = (("holder", "holder lessons", "--holder-min-paid 0"),
+           ("stopping", "calibrated stopping", "--stop-min-success 0"),
+           ("reach", "calibrated reach", "--reach-quantile 0"))
 
 
 def load(path):
@@ -108,6 +112,19 @@ def markdown(s, replicates=()):
     md += ["", f"Failures of the {test_cell} episodes by cause, before and after "
                "(`core/loop/failure_cause.h`):", ""]
     md += causes_table(curve[0]["test"], curve[-1]["test"])
+    if s.get("lesson_ablations"):
+        md += ["", f"What each lesson adds after {rounds} rounds: the same base with one lesson "
+                   f"off, paired against it with all on ({test_cell} episodes as above; reported, "
+                   "never chosen on):", "",
+               "| Lesson off | SPL off | SPL on | SPL difference [95 % CI] | NSR off | NSR on | "
+               "NSR difference [95 % CI] | McNemar p |",
+               "|---|---:|---:|---|---:|---:|---|---:|"]
+        for a in s["lesson_ablations"]:
+            spl, nsr = a["spl"], a["nsr"]
+            md.append(f"| {a['what']} (`{a['flag']}`) | {pct(spl['before'])} | {pct(spl['after'])}"
+                      f" | {ci_text(spl)} | {pct(nsr['before'])} | {pct(nsr['after'])} | "
+                      f"{ci_text(nsr)} | {p_text(nsr['mcnemar_p'])} ({nsr['before_only']} vs "
+                      f"{nsr['after_only']}) |")
     md += ["", f"The study took {s['minutes']} min here (2 cores)."]
     if replicates:
         md += ["", "The same study with another draw of the rounds' training episodes "
@@ -151,6 +168,11 @@ def study(work, rounds, sha, train_seed, minutes):
             "no_kb": point(load(f"{work}/test_no_kb/summary.json")),
             "after_vs_before": comparison(f"{work}/compare_rounds/compare.json"),
             "after_vs_no_kb": comparison(f"{work}/compare_no_kb/compare.json"),
+            "lesson_ablations": [
+                {"lesson": name, "what": what, "flag": flag,
+                 **comparison(f"{work}/compare_no_{name}/compare.json")}
+                for name, what, flag in LESSONS
+                if os.path.exists(f"{work}/compare_no_{name}/compare.json")],
             "minutes": minutes}
 
 

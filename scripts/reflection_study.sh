@@ -14,8 +14,10 @@
 #   5. the same unseen episodes without the knowledge base (--kb-use none): the fast-path
 #      ablation;
 #   6. paired comparisons (cogddn report compare): after against before, after against no
-#      knowledge base; then scripts/reflection_study.py writes results/reflection_study/ and
-#      the README's section.
+#      knowledge base;
+#   7. the lesson ablations: the last base again with holder lessons, calibrated stopping or
+#      calibrated reach off, each paired against after (reported, never chosen on); then
+#      scripts/reflection_study.py writes results/reflection_study/ and the README's section.
 #
 #   scripts/reflection_study.sh             # from scratch (about 30 minutes on 2 cores)
 #   scripts/reflection_study.sh --resume    # continue where it stopped
@@ -136,6 +138,17 @@ step "paired comparisons"
   --before-label "no knowledge base" --after-label "after $ROUNDS rounds" \
   -o "$WORK/compare_no_kb" > /dev/null
 [ -n "${DEV:-}" ] && { cat "$WORK/compare_rounds/compare.md"; exit 0; }
+
+# Reported, never chosen on: what each lesson of the analytic process adds to the last base.
+step "lesson ablations: after $ROUNDS rounds, one lesson off at a time"
+for lesson in holder:--holder-min-paid stopping:--stop-min-success reach:--reach-quantile; do
+  name=${lesson%%:*}
+  study_eval "$WORK/test_${ROUNDS}_no_$name" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
+    --kb "$WORK/kb_$ROUNDS.sqlite" "${lesson#*:}" 0 --label "after $ROUNDS rounds without $name"
+  "$COGDDN" report compare "$WORK/test_${ROUNDS}_no_$name" "$WORK/test_$ROUNDS" \
+    --before-label "without $name" --after-label "after $ROUNDS rounds" \
+    -o "$WORK/compare_no_$name" > /dev/null
+done
 
 step "results/ and the README"
 replicate=()  # another draw of the training episodes is listed under the main study

@@ -129,8 +129,13 @@ std::string signed_pct(double fraction) {
   return text;
 }
 
-// The reflection study's section is results/reflection_study/table.md, and its curve and
-// paired comparisons are the committed summary's.
+std::string ci_text(const Json& r) {
+  return signed_pct(r["diff"]) + " [" + signed_pct(r["ci"][0]) + ", " + signed_pct(r["ci"][1]) +
+         "]";
+}
+
+// The reflection study's section is results/reflection_study/table.md, and its curve,
+// paired comparisons and lesson ablations are the committed summary's.
 TEST(ReadmeResults, TheReflectionStudyIsTheCommittedOne) {
   const std::string section = readme_section("reflection-study");
   ASSERT_FALSE(section.empty()) << "README.md lacks the reflection-study section";
@@ -159,11 +164,16 @@ TEST(ReadmeResults, TheReflectionStudyIsTheCommittedOne) {
       EXPECT_NE(section.find(want), std::string::npos) << key << ": " << want;
     }
   }
-}
-
-std::string ci_text(const Json& r) {
-  return signed_pct(r["diff"]) + " [" + signed_pct(r["ci"][0]) + ", " + signed_pct(r["ci"][1]) +
-         "]";
+  for (const Json& a : s.value("lesson_ablations", Json::array())) {
+    const std::string label =
+        a["what"].get<std::string>() + " (`" + a["flag"].get<std::string>() + "`)";
+    const std::vector<std::string> cells = line_cells(section, label);
+    ASSERT_EQ(cells.size(), 8u) << "no full line for " << label;
+    EXPECT_EQ(cells[1], pct(a["spl"]["before"])) << label;
+    EXPECT_EQ(cells[2], pct(a["spl"]["after"])) << label;
+    EXPECT_EQ(cells[3], ci_text(a["spl"])) << label;
+    EXPECT_EQ(cells[6], ci_text(a["nsr"])) << label;
+  }
 }
 
 // Each replicate (another draw of the rounds' training episodes) has its line under the main

@@ -65,7 +65,7 @@ def compare_lines(c):
         test = "-" if metric == "spl" else \
             f"{p_text(r['mcnemar_p'])} ({r['before_only']} vs {r['after_only']})"
         out.append(f"| {metric.upper()} | {pct(r['before'])} | {pct(r['after'])} | "
-                   f"{signed(r['diff'])} [{signed(r['ci'][0])}, {signed(r['ci'][1])}] | {test} |")
+                   f"{ci_text(r)} | {test} |")
     return out
 
 

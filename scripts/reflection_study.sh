@@ -19,7 +19,7 @@
 #      calibrated reach off, each paired against after (reported, never chosen on); then
 #      scripts/reflection_study.py writes results/reflection_study/ and the README's section.
 #
-#   scripts/reflection_study.sh             # from scratch (about 30 minutes on 2 cores)
+#   scripts/reflection_study.sh             # from scratch (about 50 minutes on 2 cores)
 #   scripts/reflection_study.sh --resume    # continue where it stopped
 #   DEV=1 scripts/reflection_study.sh       # the development run: the same rounds, evaluated
 #                                           # on gen:150-199 with the development split

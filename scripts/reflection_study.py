@@ -127,20 +127,25 @@ def markdown(s, replicates=()):
                       f"{nsr['after_only']}) |")
     md += ["", f"The study took {s['minutes']} min here (2 cores)."]
     if replicates:
-        md += ["", "The same study with another draw of the rounds' training episodes "
+        md += ["", "The same study with other draws of the rounds' training episodes "
                    "(`TRAIN_SEED=... scripts/reflection_study.sh`; the expert base and the "
                    f"{test_cell} episodes stay the same, and with them the before and "
-                   f"no-knowledge-base runs): {test_cell} SPL by round, and after {rounds} "
-                   "rounds against before and against no knowledge base (paired, as above):", "",
+                   f"no-knowledge-base runs): {test_cell} SPL by round; after {rounds} rounds "
+                   "against before and against no knowledge base; and what the holder lessons add "
+                   "to the last base (the ablation above; all paired):", "",
                "| Training seed | " + " | ".join(f"SPL {p['round']}" for p in curve) +
-               " | SPL after - before | NSR after - before (McNemar p) | SPL after - no KB |",
-               "|---:|" + "---:|" * len(curve) + "---|---|---|"]
+               " | SPL after - before | NSR after - before (McNemar p) | SPL after - no KB | "
+               "Holder lessons add SPL | ... and NSR (McNemar p) |",
+               "|---:|" + "---:|" * len(curve) + "---|---|---|---|---|"]
         for r in [s, *replicates]:
             b, k = r["after_vs_before"], r["after_vs_no_kb"]
+            h = next((a for a in r.get("lesson_ablations", []) if a["lesson"] == "holder"), None)
+            holder = (f"{ci_text(h['spl'])} | {ci_text(h['nsr'])} ({p_text(h['nsr']['mcnemar_p'])})"
+                      if h else "- | -")
             md.append(f"| {r['train_seed']} | " +
                       " | ".join(pct(p["test"]["spl"]) for p in r["curve"]) +
                       f" | {ci_text(b['spl'])} | {ci_text(b['nsr'])} ({p_text(b['nsr']['mcnemar_p'])})"
-                      f" | {ci_text(k['spl'])} |")
+                      f" | {ci_text(k['spl'])} | {holder} |")
     return "\n".join(md) + "\n"
 
 

@@ -191,7 +191,7 @@ TEST(ReadmeResults, TheReflectionStudyReplicatesAreTheCommittedOnes) {
   for (const Json& s : studies) {
     const std::string seed = std::to_string(s["train_seed"].get<int>());
     const std::vector<std::string> cells = line_cells(section, seed);
-    ASSERT_EQ(cells.size(), s["curve"].size() + 4) << "no full line for training seed " << seed;
+    ASSERT_EQ(cells.size(), s["curve"].size() + 6) << "no full line for training seed " << seed;
     for (size_t r = 0; r < s["curve"].size(); ++r)
       EXPECT_EQ(cells[1 + r], pct(s["curve"][r]["test"]["spl"])) << seed << ", round " << r;
     const size_t k = s["curve"].size() + 1;
@@ -200,6 +200,11 @@ TEST(ReadmeResults, TheReflectionStudyReplicatesAreTheCommittedOnes) {
               ci_text(s["after_vs_before"]["nsr"]))
         << seed;
     EXPECT_EQ(cells[k + 2], ci_text(s["after_vs_no_kb"]["spl"])) << seed;
+    for (const Json& a : s.value("lesson_ablations", Json::array())) {
+      if (a["lesson"] != "holder") continue;
+      EXPECT_EQ(cells[k + 3], ci_text(a["spl"])) << seed;
+      EXPECT_EQ(cells[k + 4].substr(0, ci_text(a["nsr"]).size()), ci_text(a["nsr"])) << seed;
+    }
   }
 }
 

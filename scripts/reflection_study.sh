@@ -139,7 +139,8 @@ step "paired comparisons"
   -o "$WORK/compare_no_kb" > /dev/null
 [ -n "${DEV:-}" ] && { cat "$WORK/compare_rounds/compare.md"; exit 0; }
 
-# Reported, never chosen on: what each lesson of the analytic process adds to the last base.
+# Reported, never chosen on: what each lesson of the analytic process adds to the last base
+# (name:flag; scripts/reflection_study.py names them in LESSONS, keep the two alike).
 step "lesson ablations: after $ROUNDS rounds, one lesson off at a time"
 for lesson in holder:--holder-min-paid stopping:--stop-min-success reach:--reach-quantile; do
   name=${lesson%%:*}

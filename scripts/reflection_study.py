@@ -189,14 +189,24 @@ def write_json(path, value):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--work", required=True)
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--rounds", type=int, required=True)
-    ap.add_argument("--minutes", type=int, required=True)
+    ap.add_argument("--lessons", action="store_true",
+                    help="print each lesson ablation's name and switch, one per line, and exit")
+    ap.add_argument("--work")
+    ap.add_argument("--results")
+    ap.add_argument("--rounds", type=int)
+    ap.add_argument("--minutes", type=int)
     ap.add_argument("--train-seed", type=int, default=21)
     ap.add_argument("--replicate", help="write replicates/NAME.json; keep the main study")
     ap.add_argument("--readme", default="README.md")
     a = ap.parse_args()
+    if a.lessons:
+        for name, _, flag in LESSONS:
+            print(name, flag)
+        return
+    missing = [o for o in ("work", "results", "rounds", "minutes") if getattr(a, o) is None]
+    if missing:
+        ap.error("the following arguments are required: " +
+                 ", ".join("--" + o for o in missing))
     with open(f"{a.results}/episodes.sha256") as f:
         sha = f.read().split()[0]
     s = study(a.work, a.rounds, sha, a.train_seed, a.minutes)

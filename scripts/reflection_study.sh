@@ -140,16 +140,16 @@ step "paired comparisons"
 [ -n "${DEV:-}" ] && { cat "$WORK/compare_rounds/compare.md"; exit 0; }
 
 # Reported, never chosen on: what each lesson of the analytic process adds to the last base
-# (name:flag; scripts/reflection_study.py names them in LESSONS, keep the two alike).
+# (the list is LESSONS in scripts/reflection_study.py, which also writes their rows).
 step "lesson ablations: after $ROUNDS rounds, one lesson off at a time"
-for lesson in holder:--holder-min-paid stopping:--stop-min-success reach:--reach-quantile; do
-  name=${lesson%%:*}
+lessons=$(python3 scripts/reflection_study.py --lessons)
+while read -r name switch off <&3; do
   study_eval "$WORK/test_${ROUNDS}_no_$name" "${TEST[@]}" --episodes-file "$WORK/test_episodes.json" \
-    --kb "$WORK/kb_$ROUNDS.sqlite" "${lesson#*:}" 0 --label "after $ROUNDS rounds without $name"
+    --kb "$WORK/kb_$ROUNDS.sqlite" "$switch" "$off" --label "after $ROUNDS rounds without $name"
   "$COGDDN" report compare "$WORK/test_${ROUNDS}_no_$name" "$WORK/test_$ROUNDS" \
     --before-label "without $name" --after-label "after $ROUNDS rounds" \
     -o "$WORK/compare_no_$name" > /dev/null
-done
+done 3<<< "$lessons"
 
 step "results/ and the README"
 replicate=()  # another draw of the training episodes is listed under the main study

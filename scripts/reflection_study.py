@@ -91,7 +91,9 @@ def markdown(s, replicates=()):
           f"before they were run) are evaluated with the base as it then is. Rules and "
           f"thresholds were chosen on two development splits, both with the other fifth of the train "
           f"instructions: gen:150-199 and gen:100200-100249, houses the detector never trained on "
-          f"(`results/reflection_study/development.json`).", "",
+          f"(`results/reflection_study/development.json`)."
+          + (f" The agent is that of commit {s['agent_commit']}." if s.get("agent_commit") else ""),
+          "",
           f"| Round | KB entries | Training NSR | Training SPL | {test_cell} NSR | {test_cell} SPL | "
           f"{test_cell} SSR |",
           "|---:|---:|---:|---:|---:|---:|---:|"]
@@ -178,7 +180,9 @@ def study(work, rounds, sha, train_seed, minutes):
                  **comparison(f"{work}/compare_no_{name}/compare.json")}
                 for name, what, flag in LESSONS
                 if os.path.exists(f"{work}/compare_no_{name}/compare.json")],
-            "minutes": minutes}
+            "minutes": minutes,
+            **({"agent_commit": open(f"{work}/agent_commit").read().strip()}
+               if os.path.exists(f"{work}/agent_commit") else {})}
 
 
 def write_json(path, value):

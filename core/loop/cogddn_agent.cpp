@@ -132,6 +132,7 @@ StepRecord CogDdnAgent::decide(const Observation& obs) {
     map_->mark_visited(obs.pose.position);
   }
   rec.timings.perceive_ms = ms_since(t0);
+  note_seen_here(obs, fs);
   rec.detections = dets;
   const View view{obs, dets, fs};
 
@@ -236,6 +237,15 @@ std::optional<CogDdnAgent::MatchStep> CogDdnAgent::match(const View& view, StepR
   return out;
 }
 
+void CogDdnAgent::note_seen_here(const Observation& obs, const FreeSpaceProfile& fs) {
+  if (obs.step == 0 || distance(obs.pose.position, seen_here_at_) > kSeenHereRadiusM) {
+    seen_here_.clear();
+    seen_here_at_ = obs.pose.position;
+  }
+  for (size_t i = 0; i < fs.free_m.size(); ++i)
+    seen_here_.push_back({obs.pose.yaw_deg + fs.bearing_deg[i], fs.free_m[i]});
+}
+
 CogDdnAgent::Decision CogDdnAgent::reflect(const View& view, bool has_target, StepRecord& rec) {
   // System II: reflect on the snapshot before the hindrance.
   Decision d;
@@ -244,7 +254,7 @@ CogDdnAgent::Decision CogDdnAgent::reflect(const View& view, bool has_target, St
   pending_hindrance_.reset();
   const View before{last_->obs, last_->detections, last_->free_space};
   ReflectInput rin{demand_,       h,    before,  last_->thought, last_->process, last_->matched,
-                   last_->target, view, memory_, map()};
+                   last_->target, view, memory_, map(),          &seen_here_};
   d.thought = reasoner_->reflect(rin);
   rec.hindrance = h;
   rec.process = StepProcess::Reflect;

@@ -154,6 +154,8 @@ class CogDdnAgent : public Agent {
 
   // nullopt when the matcher's model failed (the record says why).
   std::optional<MatchStep> match(const View& view, StepRecord& rec);
+  // Keeps the directions seen from here for reflection (a move of more than 0.3 m forgets).
+  void note_seen_here(const Observation& obs, const FreeSpaceProfile& fs);
   Decision reflect(const View& view, bool has_target, StepRecord& rec);
   Decision continue_correction(bool has_target, StepRecord& rec);
   Decision exploit(const View& view, const std::vector<Match>& matched,
@@ -205,6 +207,9 @@ class CogDdnAgent : public Agent {
   std::optional<StopMoment> stop_;
   std::optional<HolderDetour> detour_;  // the detour to a receptacle not yet judged
   std::set<uint32_t> rejected_tracks_;  // targets calibrated stopping refused
+  static constexpr double kSeenHereRadiusM = 0.3;
+  std::vector<SeenOpening> seen_here_;  // what the views from within 0.3 m of here showed
+  Vec2 seen_here_at_;
 };
 
 }  // namespace cogddn::core

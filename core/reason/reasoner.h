@@ -99,6 +99,13 @@ struct Hindrance {
   std::string detail;  // "MoveAhead blocked 2 times in the last 3 steps"
 };
 
+// A direction the agent looked in from where it stands: world yaw (deg, as Pose's) and the
+// free floor seen that way (m).
+struct SeenOpening {
+  double yaw_deg = 0;
+  double free_m = 0;
+};
+
 // The state before the hindrance, as the paper's reflection takes it: image, target, D, R, S.
 struct ReflectInput {
   const std::string& demand;
@@ -111,6 +118,8 @@ struct ReflectInput {
   const View& now;  // what the agent sees after the failure
   const ShortTermMemory& memory;
   const ExplorationMap* map = nullptr;
+  // Every direction seen since the agent came within 0.3 m of here (a look around's views).
+  const std::vector<SeenOpening>* seen_here = nullptr;
 };
 
 class Reasoner {

@@ -1,6 +1,8 @@
 #include "core/reason/builtin/reflect_policy.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/loop/exploration_map.h"
 #include "core/reason/builtin/explore_policy.h"
@@ -87,8 +89,24 @@ Diagnosis correct_blocked_move(const ReflectInput& in, const ReflectParams& p, b
   return d;
 }
 
+// The most open direction seen from here, relative to the agent's heading now (deg, + right);
+// nullopt when none reaches `min_free_m`. Straight on is preferred a little over turning.
+std::optional<SeenOpening> most_open_seen(const ReflectInput& in, double min_free_m) {
+  std::optional<SeenOpening> best;
+  double best_score = 0;
+  if (!in.seen_here) return best;
+  for (const SeenOpening& o : *in.seen_here) {
+    const double rel = std::fmod(o.yaw_deg - in.now.obs.pose.yaw_deg + 540.0, 360.0) - 180.0;
+    const double score = o.free_m - 0.005 * std::abs(rel);
+    if (o.free_m >= min_free_m && (!best || score > best_score))
+      best = SeenOpening{rel, o.free_m}, best_score = score;
+  }
+  return best;
+}
+
 // No progress: round what stands before the target when exploiting, else leave the spot.
-Diagnosis correct_no_progress(const ReflectInput& in, bool exploiting, std::vector<Action>& s) {
+Diagnosis correct_no_progress(const ReflectInput& in, const ReflectParams& p, bool exploiting,
+                              std::vector<Action>& s) {
   const FreeSpaceProfile& now = in.now.free_space;
   Diagnosis d;
   if (exploiting) {
@@ -104,6 +122,16 @@ Diagnosis correct_no_progress(const ReflectInput& in, bool exploiting, std::vect
             ", where the floor is more open, then face it again.";
   } else {
     d.cause = "My exploration plans kept me in the same spot.";
+    // Looking around here already showed every way out: take the most open one, not the way
+    // behind, whose floor the view now does not show.
+    if (const auto open = most_open_seen(in, p.open_gap_m)) {
+      const auto turn = turn_towards(open->yaw_deg);
+      s.insert(s.end(), turn.begin(), turn.end());
+      append(s, Action::MoveAhead, std::clamp(int(open->free_m / 0.25) - 2, 1, 4));
+      d.fix = "While here I saw the floor " + describe_bearing(open->yaw_deg) + " open for " +
+              describe_distance(open->free_m) + ", the most open way; I leave the spot that way.";
+      return d;
+    }
     append(s, Action::RotateRight, 6);
     const int moves = std::max(1, int((now.free_m.empty() ? 1.0 : now.ahead_clear_m) / 0.25) - 2);
     append(s, Action::MoveAhead, std::min(moves, 4));
@@ -150,7 +178,7 @@ Thought reflect_plan(const ReflectInput& in, const ReflectParams& p) {
       d = correct_blocked_move(in, p, exploiting, wanted, s);
       break;
     case HindranceKind::NoProgress:
-      d = correct_no_progress(in, exploiting, s);
+      d = correct_no_progress(in, p, exploiting, s);
       break;
     case HindranceKind::Oscillation:
       d = correct_oscillation(now, s);

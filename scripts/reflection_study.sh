@@ -71,7 +71,7 @@ fi
 # One demand matcher for every evaluation: trained on the training instructions.
 MATCHER=(--train-instructions "$WORK/instructions_train.json")
 mkdir -p "$WORK" "$RESULTS"
-# The source the study's agent was built from, kept from the first run when resumed.
+# The commit of this tree, whose agent $COGDDN should be; kept from the first run on resume.
 [ -f "$WORK/agent_commit" ] ||
   echo "$(git rev-parse --short=7 HEAD)$(git diff --quiet HEAD -- core sim cli || echo ' (dirty)')" \
     > "$WORK/agent_commit"

@@ -208,7 +208,7 @@ class CogDdnAgent : public Agent {
   std::optional<HolderDetour> detour_;  // the detour to a receptacle not yet judged
   std::set<uint32_t> rejected_tracks_;  // targets calibrated stopping refused
   static constexpr double kSeenHereRadiusM = 0.3;
-  std::vector<SeenOpening> seen_here_;  // what the views from within 0.3 m of here showed
+  std::vector<SeenOpening> seen_here_;  // (note_seen_here)
   Vec2 seen_here_at_;
 };
 

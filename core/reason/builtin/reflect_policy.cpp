@@ -89,17 +89,22 @@ Diagnosis correct_blocked_move(const ReflectInput& in, const ReflectParams& p, b
   return d;
 }
 
-// The most open direction seen from here, relative to the agent's heading now (deg, + right);
-// nullopt when none reaches `min_free_m`. Straight on is preferred a little over turning.
-std::optional<SeenOpening> most_open_seen(const ReflectInput& in, double min_free_m) {
-  std::optional<SeenOpening> best;
+struct Opening {
+  double bearing_deg = 0;  // from the heading now, + right
+  double free_m = 0;
+};
+
+// The most open direction seen from here; nullopt when none reaches `min_free_m`. Straight on
+// is preferred a little over turning.
+std::optional<Opening> most_open_seen(const ReflectInput& in, double min_free_m) {
+  std::optional<Opening> best;
   double best_score = 0;
   if (!in.seen_here) return best;
   for (const SeenOpening& o : *in.seen_here) {
-    const double rel = std::fmod(o.yaw_deg - in.now.obs.pose.yaw_deg + 540.0, 360.0) - 180.0;
-    const double score = o.free_m - 0.005 * std::abs(rel);
+    const double bearing = std::fmod(o.yaw_deg - in.now.obs.pose.yaw_deg + 540.0, 360.0) - 180.0;
+    const double score = o.free_m - 0.005 * std::abs(bearing);
     if (o.free_m >= min_free_m && (!best || score > best_score))
-      best = SeenOpening{rel, o.free_m}, best_score = score;
+      best = Opening{bearing, o.free_m}, best_score = score;
   }
   return best;
 }
@@ -125,10 +130,10 @@ Diagnosis correct_no_progress(const ReflectInput& in, const ReflectParams& p, bo
     // Looking around here already showed every way out: take the most open one, not the way
     // behind, whose floor the view now does not show.
     if (const auto open = most_open_seen(in, p.open_gap_m)) {
-      const auto turn = turn_towards(open->yaw_deg);
+      const auto turn = turn_towards(open->bearing_deg);
       s.insert(s.end(), turn.begin(), turn.end());
       append(s, Action::MoveAhead, std::clamp(int(open->free_m / 0.25) - 2, 1, 4));
-      d.fix = "While here I saw the floor " + describe_bearing(open->yaw_deg) + " open for " +
+      d.fix = "While here I saw the floor " + describe_bearing(open->bearing_deg) + " open for " +
               describe_distance(open->free_m) + ", the most open way; I leave the spot that way.";
       return d;
     }

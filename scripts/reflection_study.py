@@ -222,6 +222,13 @@ def main():
         write_json(f"{a.results}/summary.json", s)
     names = sorted(os.listdir(rep_dir)) if os.path.isdir(rep_dir) else []
     replicates = [load(f"{rep_dir}/{n}") for n in names if n.endswith(".json")]
+    # A draw of another agent is not a replicate of this study: list it apart, not here.
+    other = [r for r in replicates if r.get("agent_commit") != s.get("agent_commit")]
+    for r in other:
+        print(f"left out of the README: training seed {r['train_seed']} was run with the agent "
+              f"of {r.get('agent_commit', 'an unnamed commit')}, the study with "
+              f"{s.get('agent_commit', 'an unnamed commit')}")
+    replicates = [r for r in replicates if r not in other]
     md = markdown(s, replicates)
     with open(f"{a.results}/table.md", "w") as f:
         f.write(md)

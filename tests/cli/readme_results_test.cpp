@@ -183,10 +183,14 @@ TEST(ReadmeResults, TheReflectionStudyReplicatesAreTheCommittedOnes) {
   const std::string dir = kRoot + "/results/reflection_study/replicates";
   std::vector<Json> studies = {
       Json::parse(test::read_file_text(kRoot + "/results/reflection_study/summary.json"))};
+  // Only draws run with the study's own agent are listed (reflection_study.py).
+  const Json agent = studies[0].value("agent_commit", Json());
   if (std::filesystem::is_directory(dir))
     for (const auto& f : std::filesystem::directory_iterator(dir))
-      if (f.path().extension() == ".json")
-        studies.push_back(Json::parse(test::read_file_text(f.path().string())));
+      if (f.path().extension() == ".json") {
+        Json r = Json::parse(test::read_file_text(f.path().string()));
+        if (r.value("agent_commit", Json()) == agent) studies.push_back(std::move(r));
+      }
   if (studies.size() == 1) GTEST_SKIP() << "no replicates committed";
   for (const Json& s : studies) {
     const std::string seed = std::to_string(s["train_seed"].get<int>());

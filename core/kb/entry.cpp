@@ -66,4 +66,15 @@ std::string entry_ids_text(const std::vector<int64_t>& ids) {
   return out;
 }
 
+bool has_tag(const KbEntry& e, std::string_view tag) {
+  return std::find(e.tags.begin(), e.tags.end(), tag) != e.tags.end();
+}
+
+std::optional<std::string> tag_value(const KbEntry& e, std::string_view prefix) {
+  for (const std::string& t : e.tags)
+    if (t.size() > prefix.size() && t.compare(0, prefix.size(), prefix) == 0)
+      return t.substr(prefix.size());
+  return std::nullopt;
+}
+
 }  // namespace cogddn::core

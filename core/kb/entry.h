@@ -56,6 +56,10 @@ Status validate_kb_entry(const KbEntry& entry);
 
 // "MoveAhead, RotateLeft" for display.
 std::string decision_text(const std::vector<Action>& decision);
+// Whether the entry carries `tag`, and the rest of its first tag starting with `prefix`
+// ("holder:" of "holder:Sofa"; nullopt when none does).
+bool has_tag(const KbEntry& entry, std::string_view tag);
+std::optional<std::string> tag_value(const KbEntry& entry, std::string_view prefix);
 // "#12, #40 and #41" for a Reasoning that names its entries (at most four shown, then "...").
 std::string entry_ids_text(const std::vector<int64_t>& ids);
 

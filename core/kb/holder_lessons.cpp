@@ -11,17 +11,6 @@ constexpr const char* kWantedPrefix = "wanted:";
 // How many of the approaches evidence drew on are listed (the latest).
 constexpr size_t kShown = 4;
 
-std::optional<std::string> tag_value(const KbEntry& e, const std::string& prefix) {
-  for (const std::string& t : e.tags)
-    if (t.size() > prefix.size() && t.compare(0, prefix.size(), prefix) == 0)
-      return t.substr(prefix.size());
-  return std::nullopt;
-}
-
-bool has_tag(const KbEntry& e, const char* tag) {
-  return std::find(e.tags.begin(), e.tags.end(), tag) != e.tags.end();
-}
-
 }  // namespace
 
 std::string holder_tag(const std::string& receptacle) {

@@ -16,10 +16,6 @@ constexpr double kReachMinJudgedM = 0.3, kReachMaxJudgedM = 3.0;
 // How many of the stops a reach estimate drew on are listed.
 constexpr size_t kReachShown = 4;
 
-bool has_tag(const KbEntry& e, const char* tag) {
-  return std::find(e.tags.begin(), e.tags.end(), tag) != e.tags.end();
-}
-
 // The score's band: floored to a tenth.
 double score_band(double score) {
   return std::floor(std::clamp(score, 0.0, 1.0) * 10 + 1e-9) / 10;

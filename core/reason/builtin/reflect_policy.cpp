@@ -101,12 +101,17 @@ std::optional<Opening> most_open_seen(const ReflectInput& in, double min_free_m)
   double best_score = 0;
   if (!in.seen_here) return best;
   for (const SeenOpening& o : *in.seen_here) {
-    const double bearing = std::fmod(o.yaw_deg - in.now.obs.pose.yaw_deg + 540.0, 360.0) - 180.0;
+    const double bearing = angle_diff_deg(in.now.obs.pose.yaw_deg, o.yaw_deg);
     const double score = o.free_m - 0.005 * std::abs(bearing);
     if (o.free_m >= min_free_m && (!best || score > best_score))
       best = Opening{bearing, o.free_m}, best_score = score;
   }
   return best;
+}
+
+// Steps to leave a stalled spot along `free_m` of floor: two short of it, one to four.
+int moves_out(double free_m) {
+  return std::clamp(int(free_m / 0.25) - 2, 1, 4);
 }
 
 // No progress: round what stands before the target when exploiting, else leave the spot.
@@ -132,14 +137,13 @@ Diagnosis correct_no_progress(const ReflectInput& in, const ReflectParams& p, bo
     if (const auto open = most_open_seen(in, p.open_gap_m)) {
       const auto turn = turn_towards(open->bearing_deg);
       s.insert(s.end(), turn.begin(), turn.end());
-      append(s, Action::MoveAhead, std::clamp(int(open->free_m / 0.25) - 2, 1, 4));
+      append(s, Action::MoveAhead, moves_out(open->free_m));
       d.fix = "While here I saw the floor " + describe_bearing(open->bearing_deg) + " open for " +
               describe_distance(open->free_m) + ", the most open way; I leave the spot that way.";
       return d;
     }
     append(s, Action::RotateRight, 6);
-    const int moves = std::max(1, int((now.free_m.empty() ? 1.0 : now.ahead_clear_m) / 0.25) - 2);
-    append(s, Action::MoveAhead, std::min(moves, 4));
+    append(s, Action::MoveAhead, moves_out(now.free_m.empty() ? 1.0 : now.ahead_clear_m));
     d.fix = "I turn around and leave this spot the way that is open.";
   }
   return d;
